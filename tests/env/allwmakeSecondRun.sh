@@ -8,8 +8,9 @@ set -euo pipefail
 cd "$GRANU_PROJECT_DIR"
 
 snapshot() {
-    find platforms build/pbm -type f \( -perm -u+x -o -name '*.so' -o -name '*.a' \) \
-        -not -path 'build/tests/*' -printf '%p %T@\n' 2>/dev/null | sort
+    local dirs=(platforms)
+    [ -d build/pbm ] && dirs+=(build/pbm)
+    find "${dirs[@]}" -type f \( -perm -u+x -o -name '*.so' -o -name '*.a' \) -printf '%p %T@\n' | sort
 }
 before=$(snapshot)
 [ -n "$before" ] || { echo "FAIL: nothing built yet in platforms/ or build/pbm"; exit 1; }
