@@ -1,0 +1,110 @@
+#include "integrators/EmbeddedRungeKutta.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace pbm {
+
+ButcherTableau bogackiShampine32()
+{
+    return {"bogackiShampine32",
+            {{}, {1.0 / 2}, {0.0, 3.0 / 4}, {2.0 / 9, 1.0 / 3, 4.0 / 9}},
+            {2.0 / 9, 1.0 / 3, 4.0 / 9, 0.0},
+            {7.0 / 24, 1.0 / 4, 1.0 / 3, 1.0 / 8},
+            {0.0, 1.0 / 2, 3.0 / 4, 1.0},
+            2,
+            true};
+}
+
+ButcherTableau dormandPrince54()
+{
+    return {"dormandPrince54",
+            {{},
+             {1.0 / 5},
+             {3.0 / 40, 9.0 / 40},
+             {44.0 / 45, -56.0 / 15, 32.0 / 9},
+             {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+             {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+             {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}},
+            {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0.0},
+            {5179.0 / 57600, 0.0, 7571.0 / 16695, 393.0 / 640, -92097.0 / 339200, 187.0 / 2100, 1.0 / 40},
+            {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0},
+            4,
+            true};
+}
+
+EmbeddedRungeKutta::EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKuttaSettings settings)
+    : tableau_(std::move(tableau)), settings_(settings)
+{
+    if (!(settings_.relTol > 0.0)) throw std::invalid_argument(tableau_.name + ": relTol must be positive");
+}
+
+StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const
+{
+    const int stages = static_cast<int>(tableau_.b.size());
+    const double absTol = settings_.absTol > 0.0 ? settings_.absTol
+                                                 : settings_.relTol * 1e-6 * state.values().cwiseAbs().maxCoeff();
+    std::vector<PopulationState> k(stages, PopulationState(state.binCount(), state.compartmentCount()));
+    PopulationState trial(state.binCount(), state.compartmentCount());
+    StepReport report;
+
+    rate(state, k[0]);
+    ++report.evaluations;
+    double h = std::min({0.01 * emptyingTime(state, k[0]), settings_.maxStep, t1 - t0});
+    if (!(h > 0.0)) h = t1 - t0;
+    double t = t0;
+    while (t < t1) {
+        if (t + h >= t1 || t1 - (t + h) < 1e-9 * (t1 - t0)) h = t1 - t;
+        if (h < settings_.minStep && h < t1 - t) {
+            std::ostringstream msg;
+            msg << tableau_.name << ": step " << h << " s fell below the floor " << settings_.minStep << " s at t = " << t
+                << " s";
+            throw IntegrationError(msg.str());
+        }
+        for (int i = 1; i < stages; ++i) {
+            trial.values() = state.values();
+            for (int j = 0; j < i; ++j)
+                if (tableau_.a[i][j] != 0.0) trial.values() += (h * tableau_.a[i][j]) * k[j].values();
+            rate(trial, k[i]);
+            ++report.evaluations;
+        }
+        Eigen::VectorXd next = state.values();
+        Eigen::VectorXd error = Eigen::VectorXd::Zero(next.size());
+        for (int i = 0; i < stages; ++i) {
+            if (tableau_.b[i] != 0.0) next += (h * tableau_.b[i]) * k[i].values();
+            const double e = tableau_.b[i] - tableau_.bEmbedded[i];
+            if (e != 0.0) error += (h * e) * k[i].values();
+        }
+        const Eigen::ArrayXd scale = absTol + settings_.relTol * state.values().cwiseAbs().cwiseMax(next.cwiseAbs()).array();
+        const double norm = (error.array().abs() / scale).maxCoeff();
+        if (!std::isfinite(norm)) {
+            trial.values() = next;
+            checkState(trial, t + h, tableau_.name); // names the entry
+        }
+        trial.values() = next;
+        const bool negative = (trial.allNumbers().array() < -absTol).any();
+        if (norm > 1.0 || negative) {
+            ++report.rejected;
+            h *= negative ? 0.5 : std::max(0.2, 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)));
+            continue;
+        }
+        const bool atEnd = h == t1 - t;
+        t = atEnd ? t1 : t + h;
+        state.values() = next;
+        ++report.steps;
+        report.smallestStep = std::min(report.smallestStep, h);
+        report.largestStep = std::max(report.largestStep, h);
+        if (tableau_.firstSameAsLast) {
+            std::swap(k[0], k[stages - 1]);
+        } else {
+            rate(state, k[0]);
+            ++report.evaluations;
+        }
+        const double grow = norm > 0.0 ? 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)) : 5.0;
+        h = std::min(h * std::min(5.0, std::max(0.2, grow)), settings_.maxStep);
+    }
+    return report;
+}
+
+} // namespace pbm

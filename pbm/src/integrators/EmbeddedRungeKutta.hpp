@@ -1,0 +1,51 @@
+#pragma once
+// Explicit embedded Runge-Kutta pairs with adaptive steps.
+//
+// Step control: the local error estimate e = h sum (b_i - bhat_i) k_i is
+// measured in the max norm scaled by absTol + relTol max(|y|, |y_new|) per
+// entry; a step is accepted when that norm is <= 1 and the new state has no
+// negative density, and the next step is h * clamp(0.9 norm^(-1/(q+1)),
+// 0.2, 5) with q the order of the embedded estimate. A step that would make a
+// density more negative than -absTol is rejected and halved. (A bin that is
+// empty at the start of a step can come out of a high-order step at -1e-20:
+// that is the method's truncation error, below the tolerance asked for, and
+// it is kept as computed rather than clipped.) The first step is a hundredth of
+// the emptying time of the fastest bin. Falling below minStep is an error.
+#include <vector>
+
+#include "integrators/Integrator.hpp"
+
+namespace pbm {
+
+struct ButcherTableau {
+    std::string name;
+    std::vector<std::vector<double>> a; // a[i][j], j < i
+    std::vector<double> b, bEmbedded, c;
+    int embeddedOrder;
+    bool firstSameAsLast;
+};
+
+ButcherTableau bogackiShampine32();
+ButcherTableau dormandPrince54();
+
+struct EmbeddedRungeKuttaSettings {
+    double relTol = 1e-6;
+    // Absolute tolerance in granules per bin; <= 0 means relTol * 1e-6 times
+    // the largest entry of the state at the start of advance().
+    double absTol = 0.0;
+    double maxStep = std::numeric_limits<double>::infinity();
+    double minStep = 1e-12;
+};
+
+class EmbeddedRungeKutta : public Integrator {
+public:
+    EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKuttaSettings settings = {});
+    std::string name() const override { return tableau_.name; }
+    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const override;
+
+private:
+    ButcherTableau tableau_;
+    EmbeddedRungeKuttaSettings settings_;
+};
+
+} // namespace pbm

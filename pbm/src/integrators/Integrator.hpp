@@ -1,0 +1,46 @@
+#pragma once
+// Time integration of dState/dt = rate(State). Integrators see only a rate
+// function; they never know which mechanisms are behind it.
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "state/PopulationState.hpp"
+
+namespace pbm {
+
+using RateFunction = std::function<void(const PopulationState& state, PopulationState& rate)>;
+
+struct StepReport {
+    long steps = 0;        // accepted steps
+    long rejected = 0;     // rejected steps (error too large or a negative density)
+    long evaluations = 0;  // calls of the rate function
+    double smallestStep = std::numeric_limits<double>::infinity();
+    double largestStep = 0.0;
+    void merge(const StepReport& o);
+};
+
+// A step that cannot be taken: a density would go negative, a value is not
+// finite, or the step fell below its floor. Never clipped silently.
+class IntegrationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Integrator {
+public:
+    virtual ~Integrator() = default;
+    virtual std::string name() const = 0;
+    // Advances state from t0 to t1 (exactly) and reports the steps it took.
+    virtual StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const = 0;
+};
+
+// The explicit step at which the fastest-emptying bin would lose all its
+// granules: min over bins with dN/dt < 0 of N / (-dN/dt). Infinite when no
+// bin is emptying.
+double emptyingTime(const PopulationState& state, const PopulationState& rate);
+// Throws IntegrationError if any value is not finite or any density is negative.
+void checkState(const PopulationState& state, double time, const std::string& integrator);
+
+} // namespace pbm

@@ -1,0 +1,36 @@
+#pragma once
+// A mechanism maps a population state to its contribution to the rate of
+// change. It never knows which integrator calls it; mechanisms a case does not
+// switch on are simply not in the model.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "state/PopulationState.hpp"
+
+namespace pbm {
+
+class Mechanism {
+public:
+    virtual ~Mechanism() = default;
+    virtual std::string name() const = 0;
+    // Adds d(state)/dt of this mechanism to rate (rate is not cleared).
+    virtual void addRate(const PopulationState& state, PopulationState& rate) const = 0;
+};
+
+// The right-hand side: the sum of the mechanisms switched on.
+class Model {
+public:
+    void add(std::unique_ptr<Mechanism> mechanism) { mechanisms_.push_back(std::move(mechanism)); }
+    void rate(const PopulationState& state, PopulationState& rate) const
+    {
+        rate.setZero();
+        for (const auto& m : mechanisms_) m->addRate(state, rate);
+    }
+    const std::vector<std::unique_ptr<Mechanism>>& mechanisms() const { return mechanisms_; }
+
+private:
+    std::vector<std::unique_ptr<Mechanism>> mechanisms_;
+};
+
+} // namespace pbm

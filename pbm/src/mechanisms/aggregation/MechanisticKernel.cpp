@@ -1,0 +1,41 @@
+#include "mechanisms/aggregation/MechanisticKernel.hpp"
+
+#include <stdexcept>
+
+namespace pbm {
+
+MechanisticKernel::MechanisticKernel(const Grid& grid, const Material& material, double beta0,
+                                     double minLiquidContent, std::vector<AggregationCollisionData> compartments)
+    : grid_(&grid), material_(material), beta0_(beta0), minLiquidContent_(minLiquidContent),
+      data_(std::move(compartments))
+{
+    const int classes = grid.axis(Solid).size();
+    for (const auto& d : data_) {
+        if (d.pairFrequency.rows() != classes || d.pairFrequency.cols() != classes || d.meanSpeed.size() != classes)
+            throw std::invalid_argument("mechanistic kernel: collision data do not match the solid classes of the grid");
+        if (!(d.correction > 0.0))
+            throw std::invalid_argument("mechanistic kernel: theta_cf must be positive");
+    }
+}
+
+double MechanisticKernel::collisionEnergy(int c, int a, int b) const
+{
+    const Grid& g = *grid_;
+    const double ma = material_.mass(g.solid(a), g.liquid(a), g.gas(a));
+    const double mb = material_.mass(g.solid(b), g.liquid(b), g.gas(b));
+    const double reducedMass = ma * mb / (ma + mb);
+    const double speed = data_[c].meanSpeed[g.solidClass(a)] + data_[c].meanSpeed[g.solidClass(b)];
+    return 0.5 * reducedMass * speed * speed;
+}
+
+double MechanisticKernel::value(int c, int a, int b) const
+{
+    const Grid& g = *grid_;
+    const bool wet = material_.liquidContent(g.solid(a), g.liquid(a)) >= minLiquidContent_
+                     || material_.liquidContent(g.solid(b), g.liquid(b)) >= minLiquidContent_;
+    if (!wet) return 0.0;
+    const auto& d = data_[c];
+    return beta0_ * d.correction * d.pairFrequency(g.solidClass(a), g.solidClass(b)) * collisionEnergy(c, a, b);
+}
+
+} // namespace pbm

@@ -1,0 +1,39 @@
+#pragma once
+// Mechanistic aggregation kernel of eq 6.27:
+//     beta = beta_0 * theta_cf * C_P1(a,b) * E_c(a,b) * eta(a,b)
+// with E_c = 0.5 m_hat v_hat^2, m_hat = m_a m_b/(m_a + m_b), v_hat = v_a + v_b
+// (as printed: the sum of the class mean speeds), and eta = 1 when either
+// granule holds at least LC_min liquid (mass basis). Collision frequencies and
+// speeds are per solid size class (the first grid coordinate).
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "grid/Grid.hpp"
+#include "mechanisms/aggregation/AggregationKernel.hpp"
+#include "physics/Material.hpp"
+
+namespace pbm {
+
+struct AggregationCollisionData {
+    Eigen::MatrixXd pairFrequency; // C_P1(i,j), 1/s per pair of granules of the population
+    Eigen::VectorXd meanSpeed;     // m/s per solid class
+    double correction;             // theta_cf
+};
+
+class MechanisticKernel : public AggregationKernel {
+public:
+    MechanisticKernel(const Grid& grid, const Material& material, double beta0, double minLiquidContent,
+                      std::vector<AggregationCollisionData> compartments);
+    std::string name() const override { return "mechanistic"; }
+    double value(int compartment, int binA, int binB) const override;
+    double collisionEnergy(int compartment, int binA, int binB) const;
+
+private:
+    const Grid* grid_;
+    Material material_;
+    double beta0_, minLiquidContent_;
+    std::vector<AggregationCollisionData> data_;
+};
+
+} // namespace pbm

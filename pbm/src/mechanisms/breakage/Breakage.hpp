@@ -1,0 +1,41 @@
+#pragma once
+// Binary breakage with uniform daughters (eqs 6.34-6.38), placed with the cell
+// average technique.
+//
+// The printed b_uni = 1/((i-1)(j-1)(k-1)) spreads one parent's number evenly
+// over the smaller bins and conserves neither s, l nor g. Here a parent
+// (s, l, g) breaks into two fragments whose solid, liquid and gas are each
+// uniform on [0, s], [0, l], [0, g]: b = 2/(s l g), the three-dimensional form
+// of the uniform daughter distribution b = 2/u of Ziff and McGrady. Its mean
+// fragment holds half of each phase, so s, l and g are each conserved
+// exactly; the fragments are integrated over each cell analytically and
+// placed by the cell average technique. A fragment share below the first pivot
+// of a coordinate leaves the grid and is tallied (see CellAverage.hpp).
+#include <vector>
+
+#include "mechanisms/Mechanism.hpp"
+#include "mechanisms/breakage/BreakageSelection.hpp"
+#include "redistribution/CellAverage.hpp"
+
+namespace pbm {
+
+class Breakage : public Mechanism {
+public:
+    Breakage(const Grid& grid, int compartmentCount, const BreakageSelection& selection);
+    std::string name() const override { return "breakage"; }
+    void addRate(const PopulationState& state, PopulationState& rate) const override;
+
+private:
+    // Fragments of one break of a parent that fall in one cell: their number
+    // and total s, l, g.
+    struct FragmentShare {
+        int cell;
+        double number, solid, liquid, gas;
+    };
+    const Grid* grid_;
+    std::vector<std::vector<double>> selection_;          // [compartment][bin]
+    std::vector<std::vector<FragmentShare>> fragments_;   // [parent bin]
+    mutable CellAverageBirths births_;
+};
+
+} // namespace pbm

@@ -1,0 +1,55 @@
+#pragma once
+// Selection functions: breakage events per granule per second, per bin.
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "grid/Grid.hpp"
+#include "physics/Material.hpp"
+
+namespace pbm {
+
+class BreakageSelection {
+public:
+    virtual ~BreakageSelection() = default;
+    virtual std::string name() const = 0;
+    virtual double rate(int compartment, int bin) const = 0;
+};
+
+// S = S1 * V (Ziff & McGrady 1985 with S1 = 1).
+class VolumeSelection : public BreakageSelection {
+public:
+    VolumeSelection(const Grid& grid, double s1) : grid_(&grid), s1_(s1) {}
+    std::string name() const override { return "volume"; }
+    double rate(int, int bin) const override { return s1_ * grid_->volume(bin); }
+
+private:
+    const Grid* grid_;
+    double s1_;
+};
+
+struct BreakageCollisionData {
+    Eigen::VectorXd collisionRate; // C_P2 per solid class, collisions per granule per second
+    Eigen::VectorXd meanSpeed;     // m/s per solid class
+    double correction;             // theta_cf
+};
+
+// Eq 6.37: beta_break = beta_1 * C_P2 * E_c * V / theta_cf, with E_c = 0.5 m v^2
+// of the granule at its class mean speed. As with the printed b_uni, a granule
+// breaks only if there is a smaller bin in every resolved coordinate.
+class MechanisticSelection : public BreakageSelection {
+public:
+    MechanisticSelection(const Grid& grid, const Material& material, double beta1,
+                         std::vector<BreakageCollisionData> compartments);
+    std::string name() const override { return "mechanistic"; }
+    double rate(int compartment, int bin) const override;
+
+private:
+    const Grid* grid_;
+    Material material_;
+    double beta1_;
+    std::vector<BreakageCollisionData> data_;
+};
+
+} // namespace pbm

@@ -1,0 +1,32 @@
+#include "mechanisms/liquid_addition/LiquidAddition.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "mechanisms/growth/CoordinateAdvection.hpp"
+
+namespace pbm {
+
+LiquidAddition::LiquidAddition(const Grid& grid, double liquidRate, SprayDistribution distribution,
+                               std::vector<SprayTarget> targets)
+    : grid_(&grid), liquidRate_(liquidRate), targets_(std::move(targets)), weight_(grid.binCount())
+{
+    if (grid.axis(Liquid).isAbsent()) throw std::invalid_argument("liquid addition needs a liquid coordinate in the grid");
+    if (liquidRate < 0.0) throw std::invalid_argument("liquid addition: negative spray rate");
+    for (int b = 0; b < grid.binCount(); ++b)
+        weight_[b] = distribution == SprayDistribution::PerParticle ? 1.0 : grid.diameter(b) * grid.diameter(b);
+}
+
+void LiquidAddition::addRate(const PopulationState& state, PopulationState& rate) const
+{
+    for (const SprayTarget& target : targets_) {
+        const double weighted = (state.number(target.compartment).array() * weight_).sum();
+        if (!(weighted > 0.0))
+            throw std::runtime_error("liquid addition: no granules in spray compartment "
+                                     + std::to_string(target.compartment) + " to take the liquid");
+        const Eigen::ArrayXd velocity = (liquidRate_ * target.fraction / weighted) * weight_;
+        addAdvection(*grid_, Liquid, velocity, state, target.compartment, rate);
+    }
+}
+
+} // namespace pbm

@@ -1,0 +1,37 @@
+#pragma once
+// Liquid addition by the spray (eq 6.39): dl/dt of a granule in a spray
+// compartment. As printed, every granule gets the same share:
+//     dl/dt = u_spray / sum(F);
+// the surface-area option weights the share by d^2:
+//     dl/dt = u_spray d^2 / sum(F d^2).
+// Compartments without the spray zone get liquid only through transfer.
+#include <vector>
+
+#include "mechanisms/Mechanism.hpp"
+
+namespace pbm {
+
+enum class SprayDistribution { PerParticle, SurfaceArea };
+
+struct SprayTarget {
+    int compartment;
+    double fraction; // of the spray going to this compartment
+};
+
+class LiquidAddition : public Mechanism {
+public:
+    // liquidRate: volume of liquid per second (m3/s).
+    LiquidAddition(const Grid& grid, double liquidRate, SprayDistribution distribution,
+                   std::vector<SprayTarget> targets);
+    std::string name() const override { return "liquidAddition"; }
+    void addRate(const PopulationState& state, PopulationState& rate) const override;
+    double liquidRate() const { return liquidRate_; }
+
+private:
+    const Grid* grid_;
+    double liquidRate_;
+    std::vector<SprayTarget> targets_;
+    Eigen::ArrayXd weight_; // share of one granule of each bin, up to normalisation
+};
+
+} // namespace pbm

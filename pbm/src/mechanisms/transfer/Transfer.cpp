@@ -1,0 +1,39 @@
+#include "mechanisms/transfer/Transfer.hpp"
+
+#include <stdexcept>
+
+namespace pbm {
+
+Transfer::Transfer(const Grid& grid, std::vector<std::vector<Eigen::VectorXd>> rates)
+    : grid_(&grid), rates_(std::move(rates))
+{
+    const int classes = grid.axis(Solid).size();
+    for (std::size_t from = 0; from < rates_.size(); ++from) {
+        if (rates_[from].size() != rates_.size()) throw std::invalid_argument("transfer: rate matrix is not square");
+        for (std::size_t to = 0; to < rates_.size(); ++to) {
+            if (from == to) continue;
+            if (rates_[from][to].size() != classes)
+                throw std::invalid_argument("transfer: rates do not match the solid classes of the grid");
+            if ((rates_[from][to].array() < 0.0).any()) throw std::invalid_argument("transfer: negative rate");
+        }
+    }
+}
+
+void Transfer::addRate(const PopulationState& state, PopulationState& rate) const
+{
+    const int n = static_cast<int>(rates_.size());
+    for (int from = 0; from < n; ++from) {
+        const auto number = state.number(from);
+        for (int to = 0; to < n; ++to) {
+            if (from == to) continue;
+            const Eigen::VectorXd& psi = rates_[from][to];
+            for (int b = 0; b < grid_->binCount(); ++b) {
+                const double moved = psi[grid_->solidClass(b)] * number[b];
+                rate.number(from)[b] -= moved;
+                rate.number(to)[b] += moved;
+            }
+        }
+    }
+}
+
+} // namespace pbm

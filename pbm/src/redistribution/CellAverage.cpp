@@ -1,0 +1,62 @@
+#include "redistribution/CellAverage.hpp"
+
+namespace pbm {
+
+AxisSplit splitAverage(const Axis& axis, int cell, double average)
+{
+    const double x = axis.pivot(cell);
+    if (average >= x) {
+        if (cell + 1 == axis.size() || average == x) return {cell, cell, 1.0, 0.0};
+        const double upperX = axis.pivot(cell + 1);
+        const double w = (upperX - average) / (upperX - x);
+        return {cell, cell + 1, w, 1.0 - w};
+    }
+    const double lowerX = cell == 0 ? 0.0 : axis.pivot(cell - 1);
+    const double w = (x - average) / (x - lowerX);
+    return {cell - 1, cell, w, 1.0 - w};
+}
+
+CellAverageBirths::CellAverageBirths(const Grid& grid)
+    : grid_(&grid), number_(Eigen::ArrayXd::Zero(grid.binCount())), solid_(number_), liquid_(number_), gas_(number_)
+{
+}
+
+void CellAverageBirths::clear()
+{
+    number_.setZero(); solid_.setZero(); liquid_.setZero(); gas_.setZero();
+}
+
+void CellAverageBirths::placeInto(PopulationState& rate, int compartment) const
+{
+    const Grid& grid = *grid_;
+    auto numberRate = rate.number(compartment);
+    for (int cell = 0; cell < grid.binCount(); ++cell) {
+        const double n = number_[cell];
+        if (n == 0.0) continue;
+        const auto ijk = grid.indices(cell);
+        const AxisSplit split[3] = {
+            splitAverage(grid.axis(Solid), ijk[0], solid_[cell] / n),
+            splitAverage(grid.axis(Liquid), ijk[1], liquid_[cell] / n),
+            splitAverage(grid.axis(Gas), ijk[2], gas_[cell] / n)};
+        for (int corner = 0; corner < 8; ++corner) {
+            int idx[3];
+            double w = n;
+            for (int d = 0; d < 3; ++d) {
+                const bool up = (corner >> d) & 1;
+                idx[d] = up ? split[d].upper : split[d].lower;
+                w *= up ? split[d].upperWeight : split[d].lowerWeight;
+            }
+            if (w == 0.0) continue;
+            if (idx[0] >= 0 && idx[1] >= 0 && idx[2] >= 0) {
+                numberRate[grid.index(idx[0], idx[1], idx[2])] += w;
+            } else {
+                rate.offGrid(compartment, TallyNumber) += w;
+                rate.offGrid(compartment, TallySolid) += w * (idx[0] < 0 ? 0.0 : grid.axis(Solid).pivot(idx[0]));
+                rate.offGrid(compartment, TallyLiquid) += w * (idx[1] < 0 ? 0.0 : grid.axis(Liquid).pivot(idx[1]));
+                rate.offGrid(compartment, TallyGas) += w * (idx[2] < 0 ? 0.0 : grid.axis(Gas).pivot(idx[2]));
+            }
+        }
+    }
+}
+
+} // namespace pbm

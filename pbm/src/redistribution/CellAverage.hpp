@@ -1,0 +1,46 @@
+#pragma once
+// Cell average technique in three dimensions (Kumar et al. 2006; 3-D form of
+// Chaudhury et al. 2013). New granules that fall in a cell are first summed
+// (number and total s, l, g); their average is then shared between the two
+// pivots that bracket it in each coordinate, with weights that conserve the
+// number and the coordinate. The 3-D weights are the product of the 1-D ones,
+// so number, s, l and g are all conserved exactly.
+//
+// Below the first pivot the bracketing "pivot" is the origin of that
+// coordinate: that share cannot be held on the grid and goes to the off-grid
+// tally, with its number and volumes, so that nothing is lost silently.
+#include <Eigen/Dense>
+
+#include "grid/Grid.hpp"
+#include "state/PopulationState.hpp"
+
+namespace pbm {
+
+// Two-point split of an average position in one coordinate.
+struct AxisSplit {
+    int lower, upper;       // pivot indices; -1 is the origin (off grid)
+    double lowerWeight, upperWeight;
+};
+AxisSplit splitAverage(const Axis& axis, int cell, double average);
+
+// Accumulates packets of new granules per cell, then places them on pivots.
+class CellAverageBirths {
+public:
+    explicit CellAverageBirths(const Grid& grid);
+    void clear();
+    void add(int cell, double number, double solid, double liquid, double gas)
+    {
+        number_[cell] += number;
+        solid_[cell] += solid;
+        liquid_[cell] += liquid;
+        gas_[cell] += gas;
+    }
+    // Adds the placed births to one compartment's number rate and off-grid tally.
+    void placeInto(PopulationState& rate, int compartment) const;
+
+private:
+    const Grid* grid_;
+    Eigen::ArrayXd number_, solid_, liquid_, gas_;
+};
+
+} // namespace pbm

@@ -1,0 +1,23 @@
+# Verification tests. Every executable asserts numbers against an analytical
+# solution, a conservation law or a published table, with stated tolerances.
+add_library(pbmTestSupport STATIC support/Analytic.cpp)
+target_include_directories(pbmTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pbmTestSupport PUBLIC pbm)
+
+set(PBM_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" CACHE PATH
+    "Folder with the project's data tables (pbm_grid_table_6_4.csv)")
+
+function(pbm_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pbmTestSupport)
+  add_test(NAME pbm.${name} COMMAND ${name} ${ARGN})
+  set_tests_properties(pbm.${name} PROPERTIES LABELS quick TIMEOUT 120)
+endfunction()
+
+pbm_test(test_grid_table ${PBM_SHARED_DATA}/pbm_grid_table_6_4.csv)
+pbm_test(test_constant_kernel)
+#pbm_test(test_sum_product_kernels)
+#pbm_test(test_breakage)
+#pbm_test(test_three_dimensional)
+#pbm_test(test_invariants)
+#pbm_test(test_integrators)
