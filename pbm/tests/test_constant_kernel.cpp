@@ -33,7 +33,7 @@ ExponentialRun runExponential(int q, double tau)
     const double ratio = std::pow(2.0, 1.0 / q);
     const int n = static_cast<int>(std::ceil(std::log(2e8) / std::log(ratio))) + 1;
     const Grid grid = solidOnlyGrid(Axis::geometric(1e-4, ratio, n));
-    PopulationState state = stateFromDensity(grid, [](double v) { return std::exp(-v); });
+    PopulationState state = stateFromCellNumbers(grid, [](double v) { return std::exp(-v); });
     const double m1Start = moment(grid, state, 1);
 
     const ConstantKernel kernel(1.0);
