@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+Application
+    granuFoam
+
+Description
+    Coupled CFD-DEM solver: volume-averaged incompressible laminar fluid
+    (PIMPLE, void fraction in the pressure equation) and LIGGGHTS particles
+    running in the same processes. One coupling step per fluid time step:
+
+        1. the DEM runs for the coupling interval with the fluid forces of
+           the previous step;
+        2. particles are located, their volume mapped to the void fraction,
+           the fluid forces computed and handed back to the DEM;
+        3. the fluid is solved with the new void fraction and the momentum
+           the particles exchange with it (drag implicit in U).
+
+    Equations (kinematic pressure p, interstitial velocity U, eps void
+    fraction, w = eps for model A, 1 for model B):
+
+        ddt(eps) + div(eps U) = 0
+        ddt(eps U) + div(eps U U) - div(eps nu grad U)
+            = -w grad p + eps g + f_p - K U
+
+    with K and f_p from constant/couplingProperties' drag and coupling.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "pimpleControl.H"
+#include "particleFluidCoupling.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Coupled CFD-DEM solver (volume-averaged fluid + LIGGGHTS)"
+    );
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    // Fluid forces for the first DEM interval, void fraction at start
+    coupling.exchange(U, p, nu);
+    #include "updateVoidFractionFlux.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        coupling.evolveParticles();
+
+        laminarTransport.correct();
+        nu = laminarTransport.nu();
+        coupling.exchange(U, p, nu);
+        #include "updateVoidFractionFlux.H"
+
+        coupling.startPhase();
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+        coupling.endPhase(particleFluidCoupling::fluidTime);
+
+        coupling.write(p);
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,103 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::demExchange
+
+Description
+    The one interface between the fluid solver and the DEM engine: run the
+    DEM, get the particle state, hand back the fluid forces, remove
+    particles, write DEM output. The physics (void fraction, drag) only ever
+    sees demParticles, so a rank-local (many-to-many) exchange can replace
+    the global one without touching it.
+
+    Selected in constant/couplingProperties:
+
+        exchange    liggghtsGlobalArrays;   // default
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demExchange_H
+#define demExchange_H
+
+#include "demParticles.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+class demExchange
+{
+public:
+
+    //- Per-particle fluid forces, aligned with the demParticles entries.
+    //  The DEM applies  F = implicitCoefficient*(fluidVelocity - v)
+    //  + explicitForce  at every DEM step.
+    struct particleForces
+    {
+        //- Drag coefficient K of F_drag = K (u_f - v) [kg/s]
+        scalarField implicitCoefficient;
+
+        //- Fluid velocity at the particle [m/s]
+        vectorField fluidVelocity;
+
+        //- Force applied as given [N]
+        vectorField explicitForce;
+    };
+
+    TypeName("demExchange");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        demExchange,
+        dictionary,
+        (const dictionary& dict, const fileName& dictFile),
+        (dict, dictFile)
+    );
+
+    demExchange() = default;
+
+    demExchange(const demExchange&) = delete;
+    void operator=(const demExchange&) = delete;
+
+    //- Select from "exchange" in dict (read from dictFile, for messages)
+    static autoPtr<demExchange> New
+    (
+        const dictionary& dict,
+        const fileName& dictFile
+    );
+
+    virtual ~demExchange() = default;
+
+    //- DEM time step [s]
+    virtual scalar demTimeStep() const = 0;
+
+    //- Smallest Rayleigh time of the particles present [s]
+    //  (GREAT when there are none)
+    virtual scalar smallestRayleighTime() const = 0;
+
+    //- Advance the DEM by nSteps of its own time step
+    virtual void run(const label nSteps) = 0;
+
+    //- Fill particles (tag, position, velocity, radius; cell is left -1)
+    virtual void receive(demParticles& particles) = 0;
+
+    //- Hand the forces back; an entry belongs to the rank whose cell
+    //  holds the particle (particles.cell >= 0), others are ignored here
+    virtual void send
+    (
+        const demParticles& particles,
+        const particleForces& forces
+    ) = 0;
+
+    //- Delete the particles with these DEM tags (same list on all ranks)
+    virtual void remove(const labelUList& tags) = 0;
+
+    //- Write DEM restart and particle dump for this output time
+    virtual void write(const word& timeName) = 0;
+};
+
+} // End namespace Foam
+
+#endif

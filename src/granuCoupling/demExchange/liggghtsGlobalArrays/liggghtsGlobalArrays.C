@@ -1,0 +1,397 @@
+#include "liggghtsGlobalArrays.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+#include "OSspecific.H"
+#include "Pstream.H"
+
+// LIGGGHTS
+#include "lammps.h"
+#include "input.h"
+#include "update.h"
+#include "atom.h"
+#include "modify.h"
+#include "fix_property_global.h"
+#include "memory.h"
+#include "library_cfd_coupling.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace Foam
+{
+namespace demExchanges
+{
+    defineTypeNameAndDebug(liggghtsGlobalArrays, 0);
+    addToRunTimeSelectionTable(demExchange, liggghtsGlobalArrays, dictionary);
+}
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::command(const std::string& line)
+{
+    lmp_->input->one(line.c_str());
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::checkScript() const
+{
+    const char* required[] = {"couple/cfd", "couple/cfd/force/implicit"};
+    for (const char* style : required)
+    {
+        if (!lmp_->modify->find_fix_style_strict(style, 0))
+        {
+            FatalErrorInFunction
+                << "The DEM script " << script_ << " (key demScript in "
+                << "constant/couplingProperties) has no 'fix ... " << style
+                << "'. granuFoam needs" << nl
+                << "    fix cfd  all couple/cfd couple_every 1 mpi" << nl
+                << "    fix cfd2 all couple/cfd/force/implicit" << nl
+                << exit(FatalError);
+        }
+    }
+    if (lmp_->atom->map_style != 1)
+    {
+        FatalErrorInFunction
+            << "The DEM script " << script_ << " must say "
+            << "'atom_modify map array' (needed by couple/cfd)"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::freeArrays()
+{
+    double*** arrays[] =
+    {
+        &position_, &velocity_, &radius_,
+        &implicitCoefficient_, &fluidVelocity_, &explicitForce_
+    };
+    for (double*** a : arrays)
+    {
+        if (*a)
+        {
+            lmp_->memory->destroy(*a);
+            *a = nullptr;
+        }
+    }
+    arraySize_ = 0;
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::resizeArrays(const label maxTag)
+{
+    if (maxTag <= arraySize_)
+    {
+        return;
+    }
+    freeArrays();
+    allocate_external_double(position_, 3, maxTag, 0.0, lmp_);
+    allocate_external_double(velocity_, 3, maxTag, 0.0, lmp_);
+    allocate_external_double(radius_, 1, maxTag, 0.0, lmp_);
+    allocate_external_double(implicitCoefficient_, 1, maxTag, 0.0, lmp_);
+    allocate_external_double(fluidVelocity_, 3, maxTag, 0.0, lmp_);
+    allocate_external_double(explicitForce_, 3, maxTag, 0.0, lmp_);
+    arraySize_ = maxTag;
+}
+
+
+Foam::demExchanges::liggghtsGlobalArrays::liggghtsGlobalArrays
+(
+    const dictionary& dict,
+    const fileName& dictFile
+)
+:
+    demComm_(MPI_COMM_NULL),
+    startedMpi_(false),
+    lmp_(nullptr),
+    outputDir_(dict.getOrDefault<fileName>("demOutputDir", "DEM/post")),
+    script_(dict.get<fileName>("demScript")),
+    needsSetup_(true),
+    arraySize_(0),
+    position_(nullptr),
+    velocity_(nullptr),
+    radius_(nullptr),
+    implicitCoefficient_(nullptr),
+    fluidVelocity_(nullptr),
+    explicitForce_(nullptr)
+{
+    if (!isFile(script_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "DEM script " << script_ << " (key demScript in " << dictFile
+            << ") does not exist" << exit(FatalIOError);
+    }
+
+    // A serial OpenFOAM run does not start MPI; LIGGGHTS needs it.
+    int mpiRunning = 0;
+    MPI_Initialized(&mpiRunning);
+    if (!mpiRunning)
+    {
+        MPI_Init(nullptr, nullptr);
+        startedMpi_ = true;
+    }
+    MPI_Comm_dup(MPI_COMM_WORLD, &demComm_);
+
+    const fileName logFile
+    (
+        dict.getOrDefault<fileName>("demLogFile", "log.liggghts")
+    );
+    // LIGGGHTS reports every step of a coupled run: its output goes to
+    // the log file only (errors from the DEM script are found there).
+    std::string logArg(logFile);
+    const char* argv[] =
+        {"liggghts", "-log", logArg.c_str(), "-echo", "log", "-screen", "none"};
+    Info<< "LIGGGHTS output (and DEM errors) go to " << logFile << endl;
+    lmp_ = new LAMMPS_NS::LAMMPS(7, const_cast<char**>(argv), demComm_);
+
+    // Case parameters shared with the fluid dictionaries
+    if (dict.found("demVariables"))
+    {
+        const dictionary& vars = dict.subDict("demVariables");
+        for (const entry& e : vars)
+        {
+            // One number or word per variable, numbers to full precision
+            const token value(vars.get<token>(e.keyword()));
+            std::ostringstream line;
+            line.precision(15);
+            line<< "variable " << e.keyword() << " index ";
+            if (value.isNumber())
+            {
+                line<< value.number();
+            }
+            else if (value.isStringType())
+            {
+                line<< value.stringToken().c_str();
+            }
+            else
+            {
+                FatalIOErrorInFunction(vars)
+                    << "demVariables entry " << e.keyword() << " in "
+                    << dictFile << " must be a number or a word"
+                    << exit(FatalIOError);
+            }
+            command(line.str());
+        }
+    }
+
+    lmp_->input->file(script_.c_str());
+    checkScript();
+
+    // The coupling fixes register their exchanged properties during the
+    // set-up of a run: without it the first exchange finds no data.
+    command("run 0");
+
+    if (Pstream::master())
+    {
+        mkDir(outputDir_);
+    }
+}
+
+
+Foam::demExchanges::liggghtsGlobalArrays::~liggghtsGlobalArrays()
+{
+    freeArrays();
+    delete lmp_;
+    MPI_Comm_free(&demComm_);
+    if (startedMpi_)
+    {
+        MPI_Finalize();
+    }
+}
+
+
+Foam::scalar Foam::demExchanges::liggghtsGlobalArrays::demTimeStep() const
+{
+    return lmp_->update->dt;
+}
+
+
+Foam::scalar
+Foam::demExchanges::liggghtsGlobalArrays::smallestRayleighTime() const
+{
+    // T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2 (1 + nu))
+    auto* youngs = dynamic_cast<LAMMPS_NS::FixPropertyGlobal*>
+    (
+        lmp_->modify->find_fix_property
+        (
+            "youngsModulus", "property/global", "peratomtype", 0, 0,
+            "granuFoam"
+        )
+    );
+    auto* poisson = dynamic_cast<LAMMPS_NS::FixPropertyGlobal*>
+    (
+        lmp_->modify->find_fix_property
+        (
+            "poissonsRatio", "property/global", "peratomtype", 0, 0,
+            "granuFoam"
+        )
+    );
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+
+    double smallest = GREAT;
+    for (int i = 0; i < atom.nlocal; ++i)
+    {
+        const int typeIndex = atom.type[i] - 1;
+        const double E = youngs->compute_vector(typeIndex);
+        const double nu = poisson->compute_vector(typeIndex);
+        const double G = E/(2*(1 + nu));
+        const double TR =
+            constant::mathematical::pi*atom.radius[i]
+           *std::sqrt(atom.density[i]/G)/(0.1631*nu + 0.8766);
+        smallest = std::min(smallest, TR);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &smallest, 1, MPI_DOUBLE, MPI_MIN, demComm_);
+    return smallest;
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::run(const label nSteps)
+{
+    std::ostringstream line;
+    line<< "run " << nSteps;
+    if (!needsSetup_)
+    {
+        // Neighbour lists carry over between coupling intervals
+        line<< " pre no post no";
+    }
+    command(line.str());
+    needsSetup_ = false;
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::receive(demParticles& particles)
+{
+    const label maxTag = liggghts_get_maxtag(lmp_);
+    resizeArrays(max(maxTag, 1));
+
+    void* data = position_;
+    data_liggghts_to_of("x", "vector-atom", lmp_, data, "double");
+    data = velocity_;
+    data_liggghts_to_of("v", "vector-atom", lmp_, data, "double");
+    data = radius_;
+    data_liggghts_to_of("radius", "scalar-atom", lmp_, data, "double");
+
+    // Tags of deleted particles stay in the arrays with radius 0
+    label n = 0;
+    for (label t = 0; t < maxTag; ++t)
+    {
+        if (radius_[t][0] > 0) ++n;
+    }
+    particles.tag.setSize(n);
+    particles.position.setSize(n);
+    particles.velocity.setSize(n);
+    particles.radius.setSize(n);
+    particles.cell.setSize(n);
+    particles.cell = -1;
+
+    n = 0;
+    for (label t = 0; t < maxTag; ++t)
+    {
+        if (radius_[t][0] > 0)
+        {
+            particles.tag[n] = t + 1;
+            particles.position[n] =
+                vector(position_[t][0], position_[t][1], position_[t][2]);
+            particles.velocity[n] =
+                vector(velocity_[t][0], velocity_[t][1], velocity_[t][2]);
+            particles.radius[n] = radius_[t][0];
+            ++n;
+        }
+    }
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::send
+(
+    const demParticles& particles,
+    const particleForces& forces
+)
+{
+    const label maxTag = liggghts_get_maxtag(lmp_);
+    resizeArrays(max(maxTag, 1));
+
+    for (label t = 0; t < arraySize_; ++t)
+    {
+        implicitCoefficient_[t][0] = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            fluidVelocity_[t][d] = 0;
+            explicitForce_[t][d] = 0;
+        }
+    }
+    forAll(particles.tag, i)
+    {
+        if (particles.cell[i] < 0) continue;
+        const label t = particles.tag[i] - 1;
+        implicitCoefficient_[t][0] = forces.implicitCoefficient[i];
+        for (direction d = 0; d < 3; ++d)
+        {
+            fluidVelocity_[t][d] = forces.fluidVelocity[i][d];
+            explicitForce_[t][d] = forces.explicitForce[i][d];
+        }
+    }
+
+    // The DEM rank holding a particle is not necessarily the fluid rank
+    // that computed its force: every rank gets the whole arrays.
+    MPI_Allreduce
+    (
+        MPI_IN_PLACE, implicitCoefficient_[0], arraySize_,
+        MPI_DOUBLE, MPI_SUM, demComm_
+    );
+    MPI_Allreduce
+    (
+        MPI_IN_PLACE, fluidVelocity_[0], 3*arraySize_,
+        MPI_DOUBLE, MPI_SUM, demComm_
+    );
+    MPI_Allreduce
+    (
+        MPI_IN_PLACE, explicitForce_[0], 3*arraySize_,
+        MPI_DOUBLE, MPI_SUM, demComm_
+    );
+
+    data_of_to_liggghts
+    (
+        "Ksl", "scalar-atom", lmp_, implicitCoefficient_, "double"
+    );
+    data_of_to_liggghts("uf", "vector-atom", lmp_, fluidVelocity_, "double");
+    data_of_to_liggghts
+    (
+        "dragforce", "vector-atom", lmp_, explicitForce_, "double"
+    );
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::remove(const labelUList& tags)
+{
+    if (tags.empty())
+    {
+        return;
+    }
+    // Group commands take a limited line length: add the ids in chunks.
+    const label chunk = 200;
+    for (label start = 0; start < tags.size(); start += chunk)
+    {
+        std::ostringstream line;
+        line<< "group granuFoamLeaving id";
+        for (label i = start; i < min(start + chunk, tags.size()); ++i)
+        {
+            line<< ' ' << tags[i];
+        }
+        command(line.str());
+    }
+    // Keep the tags: the arrays are indexed by them
+    command("delete_atoms group granuFoamLeaving compress no");
+    command("group granuFoamLeaving delete");
+    needsSetup_ = true;
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::write(const word& timeName)
+{
+    command("write_restart " + outputDir_/"restart." + timeName);
+    command
+    (
+        "write_dump all custom " + outputDir_/"dump." + timeName
+      + " id type x y z vx vy vz radius"
+    );
+}

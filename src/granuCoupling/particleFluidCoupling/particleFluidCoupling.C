@@ -1,0 +1,675 @@
+#include "particleFluidCoupling.H"
+#include "findParticleCell.H"
+#include "interpolation.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
+#include "OSspecific.H"
+
+const Foam::Enum<Foam::particleFluidCoupling::momentumFormulationType>
+Foam::particleFluidCoupling::momentumFormulationNames
+({
+    {momentumFormulationType::modelA, "modelA"},
+    {momentumFormulationType::modelB, "modelB"},
+});
+
+const Foam::Enum<Foam::particleFluidCoupling::leavingAction>
+Foam::particleFluidCoupling::leavingActionNames
+({
+    {leavingAction::fatal, "fatal"},
+    {leavingAction::remove, "remove"},
+});
+
+
+namespace
+{
+    // Coupling-step times are whole multiples of the DEM step up to this
+    const Foam::scalar timeStepTolerance = 1e-6;
+
+    // The DEM step may be at most this fraction of the Rayleigh time
+    const Foam::scalar maxRayleighFraction = 0.4;
+}
+
+
+Foam::dimensionedScalar Foam::particleFluidCoupling::readDensity
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+{
+    if (dict.found("rho"))
+    {
+        return dimensionedScalar("rho", dimDensity, dict.get<scalar>("rho"));
+    }
+    IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    return dimensionedScalar("rho", dimDensity, transport);
+}
+
+
+Foam::particleFluidCoupling::particleFluidCoupling
+(
+    const fvMesh& mesh,
+    const dimensionedVector& g
+)
+:
+    mesh_(mesh),
+    properties_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    propertiesFile_(properties_.objectPath()),
+    couplingInterval_(properties_.get<scalar>("couplingInterval")),
+    implicitCoupling_
+    (
+        properties_.getOrDefault<word>("momentumCoupling", "implicit")
+     == "implicit"
+    ),
+    formulation_
+    (
+        momentumFormulationNames.getOrDefault
+        (
+            "momentumFormulation", properties_,
+            momentumFormulationType::modelA
+        )
+    ),
+    voidFractionMin_
+    (
+        properties_.getOrDefault<scalar>("voidFractionMin", 0.3)
+    ),
+    interpolationScheme_
+    (
+        properties_.getOrDefault<word>("interpolation", "cell")
+    ),
+    leavingAction_
+    (
+        leavingActionNames.getOrDefault
+        (
+            "particlesLeavingMesh", properties_, leavingAction::fatal
+        )
+    ),
+    rho_(readDensity(mesh, properties_)),
+    g_(g),
+    exchange_(demExchange::New(properties_, propertiesFile_)),
+    search_(mesh),
+    voidFractionModel_(voidFractionModel::New(properties_, mesh, search_)),
+    dragModel_(dragModel::New(properties_)),
+    voidFraction_
+    (
+        IOobject
+        (
+            "voidFraction",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    dragCoefficient_
+    (
+        IOobject
+        (
+            "particleDragCoefficient",
+            mesh.time().timeName(),
+            mesh
+        ),
+        mesh,
+        dimensionedScalar("zero", inv(dimTime), Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    forceDensity_
+    (
+        IOobject
+        (
+            "particleForceDensity",
+            mesh.time().timeName(),
+            mesh
+        ),
+        mesh,
+        dimensionedVector("zero", dimAcceleration, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    nDemSteps_(0),
+    nLeftMesh_(0),
+    nFloored_(0),
+    nChecked_(0),
+    pressureDropPatches_
+    (
+        properties_.getOrDefault<wordList>("pressureDropPatches", wordList())
+    ),
+    phaseTime_(nPhases, Zero),
+    runStart_(std::chrono::steady_clock::now())
+{
+    const word couplingWord
+    (
+        properties_.getOrDefault<word>("momentumCoupling", "implicit")
+    );
+    if (couplingWord != "implicit" && couplingWord != "explicit")
+    {
+        FatalIOErrorInFunction(properties_)
+            << "momentumCoupling " << couplingWord << " in "
+            << propertiesFile_ << ": use implicit or explicit"
+            << exit(FatalIOError);
+    }
+    if (interpolationScheme_ != "cell" && interpolationScheme_ != "cellPoint")
+    {
+        FatalIOErrorInFunction(properties_)
+            << "interpolation " << interpolationScheme_ << " in "
+            << propertiesFile_ << ": use cell or cellPoint"
+            << exit(FatalIOError);
+    }
+    if (voidFractionMin_ <= 0 || voidFractionMin_ >= 1)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "voidFractionMin " << voidFractionMin_ << " in "
+            << propertiesFile_ << " must lie in (0, 1)"
+            << exit(FatalIOError);
+    }
+    for (const word& patchName : pressureDropPatches_)
+    {
+        if (mesh.boundaryMesh().findPatchID(patchName) < 0)
+        {
+            FatalIOErrorInFunction(properties_)
+                << "pressureDropPatches in " << propertiesFile_
+                << ": no patch " << patchName << " in the mesh"
+                << exit(FatalIOError);
+        }
+    }
+    if (!pressureDropPatches_.empty() && pressureDropPatches_.size() != 2)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "pressureDropPatches in " << propertiesFile_
+            << " takes two patches (upstream downstream)"
+            << exit(FatalIOError);
+    }
+
+    checkTimeSteps(mesh.time());
+
+    if (Pstream::master())
+    {
+        const fileName dir
+        (
+            mesh.time().globalPath()/"postProcessing"/"granuFoam"
+           /mesh.time().timeName()
+        );
+        mkDir(dir);
+        log_.reset(new OFstream(dir/"coupling.dat"));
+        log_()
+            << "# time[s] particles leftMesh voidFractionFloored"
+            << " pressureDrop[Pa]"
+            << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
+            << " wallForces[s] wallFluid[s]" << nl;
+    }
+}
+
+
+void Foam::particleFluidCoupling::checkTimeSteps(const Time& runTime)
+{
+    const scalar demStep = exchange_->demTimeStep();
+    const fileName script(properties_.get<fileName>("demScript"));
+
+    if (couplingInterval_ <= 0)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "couplingInterval " << couplingInterval_ << " in "
+            << propertiesFile_ << " must be positive" << exit(FatalIOError);
+    }
+
+    nDemSteps_ = label(std::round(couplingInterval_/demStep));
+    if
+    (
+        nDemSteps_ < 1
+     || mag(nDemSteps_*demStep - couplingInterval_)
+      > timeStepTolerance*demStep
+    )
+    {
+        FatalIOErrorInFunction(properties_)
+            << "couplingInterval " << couplingInterval_ << " s in "
+            << propertiesFile_ << " is not a whole number of DEM steps ("
+            << "timestep " << demStep << " s in " << script << "): "
+            << couplingInterval_/demStep << " steps"
+            << exit(FatalIOError);
+    }
+
+    const dictionary& control = runTime.controlDict();
+    if (control.getOrDefault<bool>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(control)
+            << "adjustTimeStep yes in " << control.name()
+            << ": granuFoam runs a fixed time step equal to couplingInterval"
+            << " in " << propertiesFile_ << exit(FatalIOError);
+    }
+    const scalar deltaT = runTime.deltaTValue();
+    if (mag(deltaT - couplingInterval_) > timeStepTolerance*demStep)
+    {
+        FatalIOErrorInFunction(control)
+            << "deltaT " << deltaT << " s in " << control.name()
+            << " differs from couplingInterval " << couplingInterval_
+            << " s in " << propertiesFile_ << ": the CFD step must equal"
+            << " the coupling interval" << exit(FatalIOError);
+    }
+
+    Info<< "Coupling every " << nDemSteps_ << " DEM steps of " << demStep
+        << " s (" << (implicitCoupling_ ? "implicit" : "explicit")
+        << " momentum coupling, "
+        << momentumFormulationNames[formulation_] << ")" << nl << endl;
+}
+
+
+void Foam::particleFluidCoupling::checkParticles()
+{
+    if (particles_.size() <= nChecked_)
+    {
+        return;
+    }
+    nChecked_ = particles_.size();
+
+    const fileName script(properties_.get<fileName>("demScript"));
+    const scalar demStep = exchange_->demTimeStep();
+    const scalar rayleigh = exchange_->smallestRayleighTime();
+    if (demStep > maxRayleighFraction*rayleigh)
+    {
+        FatalErrorInFunction
+            << "DEM timestep " << demStep << " s in " << script
+            << " (demScript in " << propertiesFile_ << ") exceeds "
+            << maxRayleighFraction << " of the Rayleigh time " << rayleigh
+            << " s of the smallest particle (" << demStep/rayleigh
+            << " of it)" << exit(FatalError);
+    }
+
+    scalar largestDiameter = 2*gMax(particles_.radius);
+    scalar smallestCellSize = GREAT;
+    for (const scalar V : mesh_.V())
+    {
+        smallestCellSize = min(smallestCellSize, std::cbrt(V));
+    }
+    reduce(smallestCellSize, minOp<scalar>());
+    reduce(largestDiameter, maxOp<scalar>());
+
+    const scalar ratio = voidFractionModel_->minCellSizeRatio();
+    if (smallestCellSize < ratio*largestDiameter)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "The smallest cell (" << smallestCellSize << " m, cube root"
+            << " of its volume) is below minCellSizeRatio " << ratio
+            << " times the largest particle diameter " << largestDiameter
+            << " m for voidFractionModel "
+            << voidFractionModel_->type() << " in " << propertiesFile_
+            << ": coarsen the mesh (system/blockMeshDict) or choose "
+            << "'divided'" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::particleFluidCoupling::evolveParticles()
+{
+    startPhase();
+    exchange_->run(nDemSteps_);
+    endPhase(demTime);
+}
+
+
+void Foam::particleFluidCoupling::locateParticles()
+{
+    const label n = particles_.size();
+    const label maxTag = n ? max(particles_.tag) : 0;
+    if (previousCell_.size() < maxTag)
+    {
+        previousCell_.setSize(maxTag, -1);
+    }
+
+    const boundBox& bounds = mesh_.bounds();
+    const label nProcs = Pstream::nProcs();
+
+    // Owner rank of each particle: the lowest rank whose mesh holds it, so
+    // that a particle on a processor face is coupled exactly once.
+    labelList owner(n, nProcs);
+    forAll(particles_.tag, i)
+    {
+        const point& x = particles_.position[i];
+        const label t = particles_.tag[i] - 1;
+        label celli = -1;
+        if (bounds.contains(x))
+        {
+            celli = findParticleCell(search_, x, previousCell_[t]);
+        }
+        particles_.cell[i] = celli;
+        previousCell_[t] = celli;
+        if (celli >= 0)
+        {
+            owner[i] = Pstream::myProcNo();
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+        forAll(owner, i)
+        {
+            if (owner[i] != Pstream::myProcNo())
+            {
+                particles_.cell[i] = -1;
+            }
+        }
+    }
+
+    DynamicList<label> leaving;
+    forAll(owner, i)
+    {
+        if (owner[i] == nProcs)
+        {
+            leaving.append(i);
+        }
+    }
+    if (leaving.empty())
+    {
+        return;
+    }
+
+    if (leavingAction_ == leavingAction::fatal)
+    {
+        const label i = leaving.first();
+        FatalErrorInFunction
+            << leaving.size() << " particle(s) left the mesh, e.g. DEM id "
+            << particles_.tag[i] << " at " << particles_.position[i]
+            << " (particlesLeavingMesh fatal in " << propertiesFile_
+            << "; say 'remove' to delete them from the DEM instead)"
+            << exit(FatalError);
+    }
+
+    labelList tags(leaving.size());
+    forAll(leaving, k)
+    {
+        tags[k] = particles_.tag[leaving[k]];
+    }
+    exchange_->remove(tags);
+    nLeftMesh_ += leaving.size();
+    Info<< "Removed " << leaving.size() << " particle(s) that left the mesh"
+        << " (" << nLeftMesh_ << " in total)" << endl;
+
+    // Keep the others, in order
+    boolList keep(n, true);
+    for (const label i : leaving)
+    {
+        keep[i] = false;
+    }
+    label m = 0;
+    forAll(keep, i)
+    {
+        if (keep[i])
+        {
+            particles_.tag[m] = particles_.tag[i];
+            particles_.position[m] = particles_.position[i];
+            particles_.velocity[m] = particles_.velocity[i];
+            particles_.radius[m] = particles_.radius[i];
+            particles_.cell[m] = particles_.cell[i];
+            ++m;
+        }
+    }
+    particles_.tag.setSize(m);
+    particles_.position.setSize(m);
+    particles_.velocity.setSize(m);
+    particles_.radius.setSize(m);
+    particles_.cell.setSize(m);
+}
+
+
+void Foam::particleFluidCoupling::updateVoidFraction()
+{
+    scalarField particleVolume(mesh_.nCells(), Zero);
+    voidFractionModel_->particleVolume(particles_, particleVolume);
+
+    scalarField& eps = voidFraction_.primitiveFieldRef();
+    eps = 1 - particleVolume/mesh_.V();
+
+    label nFloored = 0;
+    forAll(eps, celli)
+    {
+        if (eps[celli] < voidFractionMin_)
+        {
+            eps[celli] = voidFractionMin_;
+            ++nFloored;
+        }
+    }
+    reduce(nFloored, sumOp<label>());
+    if (nFloored)
+    {
+        WarningInFunction
+            << nFloored << " cell(s) with void fraction below "
+            << "voidFractionMin " << voidFractionMin_ << " (in "
+            << propertiesFile_ << ") set to it at time "
+            << mesh_.time().timeName() << endl;
+    }
+    nFloored_ += nFloored;
+    voidFraction_.correctBoundaryConditions();
+}
+
+
+void Foam::particleFluidCoupling::computeForces
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& nu
+)
+{
+    const scalar rho = rho_.value();
+    const bool modelA = this->modelA();
+
+    // Fluid stresses acting on particle volumes (model A): kinematic
+    // pressure gradient and divergence of the viscous stress, cell values
+    volVectorField gradp(fvc::grad(p));
+    tmp<volVectorField> tdivTau;
+    if (modelA)
+    {
+        tdivTau = fvc::laplacian(nu, U) + fvc::div(nu*dev2(T(fvc::grad(U))));
+    }
+
+    autoPtr<interpolation<vector>> UAt
+    (
+        interpolation<vector>::New(interpolationScheme_, U)
+    );
+    autoPtr<interpolation<scalar>> epsAt
+    (
+        interpolation<scalar>::New(interpolationScheme_, voidFraction_)
+    );
+
+    const label n = particles_.size();
+    demExchange::particleForces toDem
+    {
+        scalarField(n, Zero), vectorField(n, Zero), vectorField(n, Zero)
+    };
+
+    scalarField& K = dragCoefficient_.primitiveFieldRef();
+    vectorField& F = forceDensity_.primitiveFieldRef();
+    K = 0;
+    F = Zero;
+
+    dragModel::flowState state;
+    state.fluidDensity = rho;
+
+    forAll(particles_.tag, i)
+    {
+        const label celli = particles_.cell[i];
+        if (celli < 0) continue;
+
+        const point& x = particles_.position[i];
+        const vector& v = particles_.velocity[i];
+        const scalar Vp = particles_.volume(i);
+        const vector Uf = UAt->interpolate(x, celli);
+
+        state.voidFraction =
+            max(epsAt->interpolate(x, celli), voidFractionMin_);
+        state.diameter = 2*particles_.radius[i];
+        state.slipVelocity = Uf - v;
+        state.fluidViscosity = rho*nu[celli];
+
+        const dragModel::coupledForce drag = dragModel_->force(state);
+
+        // Forces on the particle that the fluid equation does not carry
+        // as -S_p: in model A the pressure-gradient and viscous forces
+        // belong to the shared -eps grad p, eps div(tau) terms.
+        scalar Kp = drag.implicitCoefficient;
+        vector particleOnly = Zero;
+        vector fromFluid = drag.explicitForce;
+        if (modelA)
+        {
+            particleOnly = rho*Vp*(tdivTau()[celli] - gradp[celli]);
+        }
+        else
+        {
+            Kp /= state.voidFraction;
+            fromFluid -= rho*Vp*g_.value();
+        }
+
+        if (implicitCoupling_)
+        {
+            toDem.implicitCoefficient[i] = Kp;
+            toDem.fluidVelocity[i] = Uf;
+            toDem.explicitForce[i] = fromFluid + particleOnly;
+            K[celli] += Kp;
+            F[celli] += Kp*v - fromFluid;
+        }
+        else
+        {
+            const vector dragForce = Kp*(Uf - v) + fromFluid;
+            toDem.explicitForce[i] = dragForce + particleOnly;
+            F[celli] -= dragForce;
+        }
+    }
+
+    K /= rho*mesh_.V();
+    F /= rho*mesh_.V();
+    dragCoefficient_.correctBoundaryConditions();
+    forceDensity_.correctBoundaryConditions();
+
+    endPhase(forcesTime);
+    startPhase();
+    exchange_->send(particles_, toDem);
+    endPhase(exchangeTime);
+}
+
+
+void Foam::particleFluidCoupling::exchange
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& nu
+)
+{
+    startPhase();
+    exchange_->receive(particles_);
+    endPhase(exchangeTime);
+
+    startPhase();
+    locateParticles();
+    checkParticles();
+    updateVoidFraction();
+    endPhase(locateTime);
+
+    startPhase();
+    computeForces(U, p, nu);
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::particleFluidCoupling::momentumSource(volVectorField& U) const
+{
+    return -fvm::Sp(dragCoefficient_, U);
+}
+
+
+void Foam::particleFluidCoupling::startPhase()
+{
+    phaseStart_ = std::chrono::steady_clock::now();
+}
+
+
+void Foam::particleFluidCoupling::endPhase(const phase ph)
+{
+    phaseTime_[ph] += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - phaseStart_
+    ).count();
+}
+
+
+Foam::scalar
+Foam::particleFluidCoupling::pressureDrop(const volScalarField& p) const
+{
+    if (pressureDropPatches_.empty())
+    {
+        return 0;
+    }
+    scalar mean[2];
+    for (label k = 0; k < 2; ++k)
+    {
+        const label patchi =
+            mesh_.boundaryMesh().findPatchID(pressureDropPatches_[k]);
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        const scalarField& pp = p.boundaryField()[patchi];
+        mean[k] =
+            returnReduce(sum(pp*magSf), sumOp<scalar>())
+           /returnReduce(sum(magSf), sumOp<scalar>());
+    }
+    return rho_.value()*(mean[0] - mean[1]);
+}
+
+
+void Foam::particleFluidCoupling::write(const volScalarField& p)
+{
+    const Time& runTime = mesh_.time();
+    const scalar dp = pressureDrop(p);
+
+    if (log_.valid())
+    {
+        log_()
+            << runTime.timeName() << ' ' << particles_.size() << ' '
+            << nLeftMesh_ << ' ' << nFloored_ << ' ' << dp;
+        for (const scalar t : phaseTime_)
+        {
+            log_() << ' ' << t;
+        }
+        log_() << endl;
+    }
+    phaseTime_ = Zero;
+
+    if (runTime.writeTime())
+    {
+        exchange_->write(runTime.timeName());
+
+        const scalar wall = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - runStart_
+        ).count();
+        const scalar done =
+            (runTime.value() - runTime.startTime().value())
+           /max(runTime.endTime().value() - runTime.startTime().value(), SMALL);
+        Info<< "Progress: t = " << runTime.timeName() << " s of "
+            << runTime.endTime().value() << " s, wall " << wall
+            << " s, about " << (done > 0 ? wall*(1 - done)/done : 0)
+            << " s to go; " << particles_.size() << " particles, "
+            << nLeftMesh_ << " left the mesh, pressure drop " << dp
+            << " Pa" << endl;
+    }
+}

@@ -1,0 +1,211 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::particleFluidCoupling
+
+Description
+    The particle phase as the fluid solver sees it: runs the DEM for one
+    coupling interval, locates the particles, maps their volume to the
+    void fraction, computes the fluid forces on them (handing them back to
+    the DEM) and the momentum they take from the fluid, and logs.
+
+    Settings (constant/couplingProperties; units in brackets):
+
+        couplingInterval      2e-4;     // [s] = CFD step = n DEM steps
+        momentumCoupling      implicit; // implicit | explicit
+        momentumFormulation   modelA;   // modelA: -eps grad p in the fluid,
+                                        //   pressure-gradient and viscous
+                                        //   forces on the particles
+                                        // modelB: -grad p in the fluid,
+                                        //   drag/eps and buoyancy on them
+        voidFractionMin       0.3;      // [-] floor, counted when applied
+        interpolation         cell;     // cell | cellPoint (fluid velocity
+                                        //   and void fraction at particles)
+        particlesLeavingMesh  fatal;    // fatal | remove
+        pressureDropPatches   (inlet outlet);  // optional, for the log
+        rho                   1.2;      // [kg/m3] fluid density (here or in
+                                        //   constant/transportProperties)
+        + the keys of demExchange, voidFractionModel and dragModel.
+
+    Output: postProcessing/granuFoam/<startTime>/coupling.dat, one line per
+    coupling step.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleFluidCoupling_H
+#define particleFluidCoupling_H
+
+#include "demExchange.H"
+#include "voidFractionModel.H"
+#include "dragModel.H"
+#include "meshSearch.H"
+#include "volFields.H"
+#include "fvMatricesFwd.H"
+#include "OFstream.H"
+#include "Enum.H"
+#include "Time.H"
+#include <chrono>
+
+namespace Foam
+{
+
+class particleFluidCoupling
+{
+public:
+
+    enum class momentumFormulationType { modelA, modelB };
+    enum class leavingAction { fatal, remove };
+    static const Enum<momentumFormulationType> momentumFormulationNames;
+    static const Enum<leavingAction> leavingActionNames;
+
+    //- Phases of one coupling step, for the timing columns
+    enum phase { demTime, exchangeTime, locateTime, forcesTime, fluidTime, nPhases };
+
+private:
+
+    const fvMesh& mesh_;
+
+    IOdictionary properties_;
+
+    const fileName propertiesFile_;
+
+    const scalar couplingInterval_;
+
+    const bool implicitCoupling_;
+
+    const momentumFormulationType formulation_;
+
+    const scalar voidFractionMin_;
+
+    const word interpolationScheme_;
+
+    const leavingAction leavingAction_;
+
+    //- Fluid density [kg/m3]
+    const dimensionedScalar rho_;
+
+    const dimensionedVector g_;
+
+    autoPtr<demExchange> exchange_;
+
+    meshSearch search_;
+
+    autoPtr<voidFractionModel> voidFractionModel_;
+
+    autoPtr<dragModel> dragModel_;
+
+    //- Fluid volume fraction eps_f
+    volScalarField voidFraction_;
+
+    //- sum K / (rho V) [1/s]: the implicit part of the particle drag
+    volScalarField dragCoefficient_;
+
+    //- Explicit particle force on the fluid / (rho V) [m/s2]
+    volVectorField forceDensity_;
+
+    demParticles particles_;
+
+    //- Cell of each DEM tag at the previous step (walk seed)
+    labelList previousCell_;
+
+    label nDemSteps_;
+
+    label nLeftMesh_;
+
+    label nFloored_;
+
+    //- Particle count at the last particle checks
+    label nChecked_;
+
+    //- Patches for the logged pressure drop (empty: none)
+    wordList pressureDropPatches_;
+
+    autoPtr<OFstream> log_;
+
+    scalarList phaseTime_;
+
+    std::chrono::steady_clock::time_point phaseStart_;
+
+    std::chrono::steady_clock::time_point runStart_;
+
+    // Private Member Functions
+
+        static dimensionedScalar readDensity(const fvMesh& mesh, const dictionary& dict);
+
+        //- Couple only DEM steps that fit the fluid step
+        void checkTimeSteps(const Time& runTime);
+
+        //- Rayleigh time and cell size against the particles present
+        void checkParticles();
+
+        void locateParticles();
+
+        void updateVoidFraction();
+
+        void computeForces
+        (
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& nu
+        );
+
+        scalar pressureDrop(const volScalarField& p) const;
+
+public:
+
+    particleFluidCoupling
+    (
+        const fvMesh& mesh,
+        const dimensionedVector& g
+    );
+
+    particleFluidCoupling(const particleFluidCoupling&) = delete;
+    void operator=(const particleFluidCoupling&) = delete;
+
+    const volScalarField& voidFraction() const
+    {
+        return voidFraction_;
+    }
+
+    const dimensionedScalar& rho() const
+    {
+        return rho_;
+    }
+
+    bool modelA() const
+    {
+        return formulation_ == momentumFormulationType::modelA;
+    }
+
+    //- Advance the DEM by one coupling interval
+    void evolveParticles();
+
+    //- Particle state to the fluid, forces to the DEM
+    void exchange
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const volScalarField& nu
+    );
+
+    //- Momentum the particles exchange with the fluid (kinematic, per
+    //  volume): explicit part minus the implicit drag on U
+    tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
+
+    const volVectorField& forceDensity() const
+    {
+        return forceDensity_;
+    }
+
+    //- Start timing a phase of the coupling step
+    void startPhase();
+
+    //- Stop timing: add the elapsed time to phase p
+    void endPhase(const phase p);
+
+    //- Log line; DEM restart/dump and progress report at write times
+    void write(const volScalarField& p);
+};
+
+} // End namespace Foam
+
+#endif
