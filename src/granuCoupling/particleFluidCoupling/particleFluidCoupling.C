@@ -109,7 +109,9 @@ Foam::particleFluidCoupling::particleFluidCoupling
     rho_(readDensity(mesh, properties_)),
     g_(g),
     exchange_(demExchange::New(properties_, propertiesFile_)),
-    search_(mesh),
+    // Plane tests: exact for convex cells with planar faces (block meshes),
+    // several times cheaper than the default tet decomposition
+    search_(mesh, polyMesh::FACE_PLANES),
     voidFractionModel_(voidFractionModel::New(properties_, mesh, search_)),
     dragModel_(dragModel::New(properties_)),
     voidFraction_

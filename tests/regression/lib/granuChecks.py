@@ -5,6 +5,7 @@ scaling-and-regimes.md section 2), not from the solver's code, so that a
 mistake in one does not hide in the other.
 """
 import math
+import os
 import re
 import sys
 
@@ -117,3 +118,51 @@ class Comparison:
     def finish(self):
         print(f"{self.name}: {'PASSED' if self.failures == 0 else f'FAILED ({self.failures})'}")
         sys.exit(1 if self.failures else 0)
+
+
+def read_velocity_programme(path, key="inletVelocity"):
+    """Plateaus (t_start, t_end, U_z) of the inlet velocity table in caseParameters."""
+    text = open(path).read()
+    body = text[text.index(key):]
+    body = body[body.index("(") + 1:]
+    rows = re.findall(r"\(\s*([-+0-9.eE]+)\s*\(\s*[-+0-9.eE]+\s+[-+0-9.eE]+\s+([-+0-9.eE]+)\s*\)\s*\)",
+                      body[:body.index(");")])
+    rows = [(float(t), float(u)) for t, u in rows]
+    return [(t0, t1, u0) for (t0, u0), (t1, u1) in zip(rows, rows[1:]) if u0 == u1]
+
+
+def read_dump(path):
+    """Particle centres and radii of a LIGGGHTS 'dump custom ... x y z ... radius' file."""
+    with open(path) as f:
+        lines = f.readlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    columns = lines[start].split()[2:]
+    data = np.loadtxt(lines[start + 1:], ndmin=2)
+    return {name: data[:, j] for j, name in enumerate(columns)}
+
+
+def sphere_volume_between(zc, R, a, b):
+    """Volume of spheres (centres zc, radii R) between the planes z = a and z = b."""
+    lo = np.clip(a, zc - R, zc + R) - zc
+    hi = np.clip(b, zc - R, zc + R) - zc
+    return np.pi * (R**2 * (hi - lo) - (hi**3 - lo**3) / 3)
+
+
+def read_internal_scalar(path):
+    """internalField of an ascii OpenFOAM volScalarField (uniform or nonuniform)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+uniform\s+([-+0-9.eE]+)", text)
+    if m:
+        return float(m.group(1))
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    n = int(m.group(1))
+    return np.array(text[m.end():].split(")")[0].split(), dtype=float)[:n]
+
+
+def read_coupling_log(run):
+    """postProcessing/granuFoam/0/coupling.dat as a dict of columns."""
+    path = os.path.join(run, "postProcessing", "granuFoam", "0", "coupling.dat")
+    with open(path) as f:
+        names = f.readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name.split("[")[0]: data[:, j] for j, name in enumerate(names)}

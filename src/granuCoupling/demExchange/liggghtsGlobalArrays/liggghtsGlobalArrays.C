@@ -138,9 +138,14 @@ Foam::demExchanges::liggghtsGlobalArrays::liggghtsGlobalArrays
     );
     // LIGGGHTS reports every step of a coupled run: its output goes to
     // the log file only (errors from the DEM script are found there).
+    // Its screen must stay a valid stream ("-screen none" crashes some
+    // fixes that print unconditionally), hence /dev/null.
     std::string logArg(logFile);
     const char* argv[] =
-        {"liggghts", "-log", logArg.c_str(), "-echo", "log", "-screen", "none"};
+    {
+        "liggghts", "-log", logArg.c_str(), "-echo", "log",
+        "-screen", "/dev/null"
+    };
     Info<< "LIGGGHTS output (and DEM errors) go to " << logFile << endl;
     lmp_ = new LAMMPS_NS::LAMMPS(7, const_cast<char**>(argv), demComm_);
 

@@ -66,6 +66,7 @@ void Foam::voidFractionModels::divided::particleVolume
             continue;
         }
         const scalar pointVolume = share*particles.volume(i);
+        // Most sample points share the centre's cell: start there
         label seed = particles.cell[i];
         for (const vector& offset : offsets_)
         {
@@ -75,7 +76,10 @@ void Foam::voidFractionModels::divided::particleVolume
             {
                 volume[celli] += pointVolume;
                 ++nFound[i];
-                seed = celli;
+                if (particles.cell[i] < 0)
+                {
+                    seed = celli;
+                }
             }
         }
     }
