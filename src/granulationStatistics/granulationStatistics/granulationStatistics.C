@@ -1,0 +1,493 @@
+#include "granulationStatistics.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+
+#include <mpi.h>
+#include "lammps.h"
+#include "atom.h"
+#include "update.h"
+#include "input.h"
+#include "modify.h"
+#include "fix_external.h"
+#include "fix_property_atom.h"
+
+// LIGGGHTS' names of the fixes this class adds to the DEM
+static const char* const callbackFixId = "granuStatistics";
+static const char* const compartmentFixId = "granuCompartment";
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::granulationStatistics>
+Foam::granulationStatistics::New(const Time& runTime)
+{
+    const fileName dictFile
+    (
+        runTime.path()/runTime.constant()/"granulationStatisticsProperties"
+    );
+    // A parallel run reads the case's constant/, not processorN/constant/
+    const fileName globalFile
+    (
+        runTime.globalPath()/runTime.constant()/"granulationStatisticsProperties"
+    );
+    const fileName file = isFile(dictFile) ? dictFile : globalFile;
+
+    if (!isFile(file))
+    {
+        return nullptr;
+    }
+
+    IFstream is(file);
+    const dictionary dict(is);
+
+    if (!dict.getOrDefault<bool>("active", true))
+    {
+        Info<< "Granulation statistics: off (active false in " << file << ")"
+            << endl;
+        return nullptr;
+    }
+
+    return autoPtr<granulationStatistics>::New(runTime, dict, file);
+}
+
+
+Foam::granulationStatistics::granulationStatistics
+(
+    const Time& runTime,
+    const dictionary& dict,
+    const fileName& dictFile
+)
+:
+    runTime_(runTime),
+    dictFile_(dictFile),
+    compartments_(),
+    classes_(dict),
+    sampleInterval_(dict.getOrDefault<label>("sampleInterval", 1)),
+    averagingStart_(dict.getOrDefault<scalar>("averagingStart", 0)),
+    modelsDict_(dict.subOrEmptyDict("models")),
+    models_(),
+    dem_(nullptr),
+    time0_(0),
+    step0_(0),
+    lastStep_(-1),
+    time_(0),
+    stepsSinceSample_(0),
+    intervalStart_(0),
+    windowEnd_(0),
+    outputDir_
+    (
+        runTime.globalPath()/"postProcessing"/"granulationStatistics"
+       /runTime.timeName()
+    )
+{
+    if (sampleInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry sampleInterval must be at least 1 DEM step, not "
+            << sampleInterval_ << exit(FatalIOError);
+    }
+
+    const dictionary& compartmentsDict = dict.subDict("compartments");
+    for (const entry& e : compartmentsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(compartmentsDict)
+                << "Compartment " << e.keyword()
+                << " must be a dictionary with a region type"
+                << exit(FatalIOError);
+        }
+        compartments_.append(particleRegion::New(e.keyword(), e.dict()));
+    }
+    if (compartments_.empty())
+    {
+        FatalIOErrorInFunction(compartmentsDict)
+            << "No compartments defined" << exit(FatalIOError);
+    }
+
+    const label nBins = (nCompartments() + 1)*classes_.size();
+    intervalOccupancy_.setSize(nBins, 0);
+    windowOccupancy_.setSize(nBins, 0);
+    intervalMeanNumber_.setSize(nBins, 0);
+
+    Info<< "Granulation statistics: " << nCompartments()
+        << " compartments " << compartmentNames() << ", "
+        << classes_.size() << " size classes, models "
+        << modelsDict_.toc() << nl
+        << "    output in " << outputDir_ << endl;
+}
+
+
+Foam::granulationStatistics::~granulationStatistics()
+{}
+
+
+// * * * * * * * * * * * * * * * * * Set-up  * * * * * * * * * * * * * * * * //
+
+void Foam::granulationStatistics::attach
+(
+    LAMMPS_NS::LAMMPS& dem,
+    const scalar time0
+)
+{
+    dem_ = &dem;
+    time0_ = time0;
+    time_ = time0;
+    intervalStart_ = time0;
+    step0_ = double(dem.update->ntimestep);
+    lastStep_ = step0_;
+
+    // The previous compartment travels with the particle (and restarts
+    // with it): -1 until a particle is first seen.
+    dem.input->one
+    (
+        (std::string("fix ") + compartmentFixId
+      + " all property/atom " + compartmentFixId + " scalar yes no no -1").c_str()
+    );
+    dem.input->one
+    (
+        (std::string("fix ") + callbackFixId + " all external pf/callback 1 1").c_str()
+    );
+    const int i = dem.modify->find_fix(callbackFixId);
+    static_cast<LAMMPS_NS::FixExternal*>(dem.modify->fix[i])->set_callback
+    (
+        &granulationStatistics::demCallback,
+        this
+    );
+
+    // Models may add per-atom properties of their own: built now
+    for (const entry& e : modelsDict_)
+    {
+        models_.append
+        (
+            statisticsModel::New
+            (
+                e.keyword(),
+                e.isDict() ? e.dict() : dictionary::null,
+                *this
+            )
+        );
+    }
+}
+
+
+LAMMPS_NS::FixPropertyAtom&
+Foam::granulationStatistics::compartmentProperty() const
+{
+    return *static_cast<LAMMPS_NS::FixPropertyAtom*>
+    (
+        dem_->modify->find_fix_property
+        (
+            compartmentFixId, "property/atom", "scalar", 0, 0,
+            "granulationStatistics"
+        )
+    );
+}
+
+
+// * * * * * * * * * * * * * * * * The DEM step  * * * * * * * * * * * * * * //
+
+void Foam::granulationStatistics::demCallback
+(
+    void* self,
+    int64_t ntimestep,
+    int nlocal,
+    int* tag,
+    double** x,
+    double** fexternal
+)
+{
+    static_cast<granulationStatistics*>(self)->step(ntimestep, nlocal, fexternal);
+}
+
+
+void Foam::granulationStatistics::step
+(
+    int64_t ntimestep,
+    int nlocal,
+    double** fexternal
+)
+{
+    // fix external adds fexternal to the forces: the statistics add none
+    for (int i = 0; i < nlocal; ++i)
+    {
+        fexternal[i][0] = fexternal[i][1] = fexternal[i][2] = 0;
+    }
+
+    LAMMPS_NS::Atom& atom = *dem_->atom;
+    if (double(ntimestep) <= lastStep_)
+    {
+        // The set-up of a run: no step was taken. Only give new particles
+        // their compartment, so that their first step can count a crossing.
+        double* stored = compartmentProperty().vector_atom;
+        for (int i = 0; i < nlocal; ++i)
+        {
+            if (stored[i] < 0)
+            {
+                stored[i] = compartmentOf(point(atom.x[i][0], atom.x[i][1], atom.x[i][2]));
+            }
+        }
+        return;
+    }
+    lastStep_ = double(ntimestep);
+
+    const scalar dt = dem_->update->dt;
+    time_ = time0_ + (double(ntimestep) - step0_)*dt;
+
+    compartment_.setSize(nlocal);
+    previousCompartment_.setSize(nlocal);
+    sizeClass_.setSize(nlocal);
+
+    double* stored = compartmentProperty().vector_atom;
+    for (int i = 0; i < nlocal; ++i)
+    {
+        const point p(atom.x[i][0], atom.x[i][1], atom.x[i][2]);
+        compartment_[i] = compartmentOf(p);
+        previousCompartment_[i] = label(stored[i]);
+        stored[i] = compartment_[i];
+        sizeClass_[i] = classes_.classOf(2*atom.radius[i]);
+    }
+
+    // Particle-time per compartment and class: mean numbers over any span
+    const bool window = inWindow(time_);
+    for (int i = 0; i < nlocal; ++i)
+    {
+        const label k = index(compartment_[i], sizeClass_[i]);
+        intervalOccupancy_[k] += dt;
+        if (window)
+        {
+            windowOccupancy_[k] += dt;
+            windowEnd_ = time_;
+        }
+    }
+
+    if (++stepsSinceSample_ >= sampleInterval_)
+    {
+        stepsSinceSample_ = 0;
+        const label start = sampleCounts_.size();
+        sampleTimes_.append(time_);
+        sampleCounts_.resize(start + intervalOccupancy_.size(), 0);
+        for (int i = 0; i < nlocal; ++i)
+        {
+            sampleCounts_[start + index(compartment_[i], sizeClass_[i])] += 1;
+        }
+    }
+
+    const demStep s
+    {
+        *dem_, time_, dt, nlocal, atom.tag, atom.x, atom.v,
+        atom.radius, atom.rmass, compartment_, previousCompartment_, sizeClass_
+    };
+    for (statisticsModel& model : models_)
+    {
+        model.step(s);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * For the models  * * * * * * * * * * * * * * //
+
+Foam::wordList Foam::granulationStatistics::compartmentNames() const
+{
+    wordList names(nCompartments() + 1);
+    forAll(compartments_, c)
+    {
+        names[c] = compartments_[c].name();
+    }
+    names.last() = "outside";
+    return names;
+}
+
+
+Foam::label Foam::granulationStatistics::compartmentOf(const point& p) const
+{
+    forAll(compartments_, c)
+    {
+        if (compartments_[c].contains(p))
+        {
+            return c;
+        }
+    }
+    return nCompartments();
+}
+
+
+Foam::scalarList Foam::granulationStatistics::windowMeanNumber() const
+{
+    scalarList mean(windowOccupancy_);
+    sumOverRanks(mean);
+    const scalar duration = windowDuration();
+    for (scalar& n : mean)
+    {
+        n = duration > 0 ? n/duration : 0;
+    }
+    return mean;
+}
+
+
+Foam::scalar Foam::granulationStatistics::windowDuration() const
+{
+    return max(windowEnd_ - max(averagingStart_, time0_), scalar(0));
+}
+
+
+void Foam::granulationStatistics::sumOverRanks(scalarList& values) const
+{
+    if (dem_ && values.size())
+    {
+        MPI_Allreduce
+        (
+            MPI_IN_PLACE, values.data(), values.size(), MPI_DOUBLE, MPI_SUM,
+            dem_->world
+        );
+    }
+}
+
+
+Foam::OFstream& Foam::granulationStatistics::file
+(
+    const word& name,
+    const string& header
+) const
+{
+    if (!files_.found(name))
+    {
+        mkDir(outputDir_);
+        files_.set(name, new OFstream(outputDir_/(name + ".dat")));
+        OFstream& os = *files_[name];
+        os.precision(10);
+        os  << "# " << name << ": granulation statistics of the DEM, settings in "
+            << dictFile_.name() << nl
+            << "# " << header.c_str() << nl;
+    }
+    return *files_[name];
+}
+
+
+Foam::string Foam::granulationStatistics::columns() const
+{
+    const wordList names(compartmentNames());
+    string header;
+    for (const word& c : names)
+    {
+        for (label k = 0; k < classes_.size(); ++k)
+        {
+            header += " " + c + "_" + classes_.name(k);
+        }
+    }
+    return header;
+}
+
+
+// * * * * * * * * * * * * * * * * * Output  * * * * * * * * * * * * * * * * //
+
+void Foam::granulationStatistics::writeParticleNumbers()
+{
+    // Samples are taken on every rank at the same steps: one reduction of
+    // the whole buffer.
+    scalarList counts(sampleCounts_);
+    sumOverRanks(counts);
+    const label width = intervalOccupancy_.size();
+
+    if (Pstream::master())
+    {
+        OFstream& os = file
+        (
+            "particleNumber",
+            "time [s], particles per compartment and size class:" + columns()
+        );
+        forAll(sampleTimes_, s)
+        {
+            os  << sampleTimes_[s];
+            for (label k = 0; k < width; ++k)
+            {
+                os  << ' ' << counts[s*width + k];
+            }
+            os  << nl;
+        }
+        os.flush();
+    }
+    sampleTimes_.clear();
+    sampleCounts_.clear();
+
+    intervalMeanNumber_ = intervalOccupancy_;
+    sumOverRanks(intervalMeanNumber_);
+    const scalar duration = time_ - intervalStart_;
+    for (scalar& n : intervalMeanNumber_)
+    {
+        n = duration > 0 ? n/duration : 0;
+    }
+    intervalOccupancy_ = 0;
+}
+
+
+void Foam::granulationStatistics::write()
+{
+    if (!dem_)
+    {
+        return;
+    }
+    writeParticleNumbers();
+    for (statisticsModel& model : models_)
+    {
+        model.write(time_);
+    }
+    intervalStart_ = time_;
+    writeSummary();
+}
+
+
+void Foam::granulationStatistics::writeSummary() const
+{
+    dictionary summary;
+    summary.add("averagingWindow", Pair<scalar>(max(averagingStart_, time0_), windowEnd_));
+    summary.add("compartments", compartmentNames());
+    summary.add("sizeClassEdges", classes_.edges());
+
+    const scalarList mean(windowMeanNumber());
+    scalar total = 0;
+    for (const scalar n : mean)
+    {
+        total += n;
+    }
+    summary.add("meanParticlesSimulated", total);
+
+    const wordList names(compartmentNames());
+    forAll(names, c)
+    {
+        scalarList fraction(classes_.size()), number(classes_.size());
+        for (label k = 0; k < classes_.size(); ++k)
+        {
+            number[k] = mean[index(c, k)];
+            fraction[k] = total > 0 ? number[k]/total : 0;
+        }
+        dictionary& compartmentDict = summary.subDictOrAdd(names[c]);
+        compartmentDict.add("meanNumber", number);
+        compartmentDict.add("numberFraction", fraction);
+    }
+
+    for (const statisticsModel& model : models_)
+    {
+        model.summarise(summary);
+    }
+
+    if (Pstream::master())
+    {
+        // Complete or absent: write aside, then rename
+        mkDir(outputDir_);
+        const fileName tmp(outputDir_/"summary.tmp");
+        {
+            OFstream os(tmp);
+            os  << "// Granulation statistics summary: time averages over the"
+                << " averaging window," << nl
+                << "// intensive (per particle, per second) so that they carry"
+                << " over to a real" << nl
+                << "// population; see the models' notes for units." << nl;
+            summary.write(os, false);
+        }
+        Foam::mv(tmp, outputDir_/"summary");
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sizeClasses
+
+Description
+    Particle diameter classes for size-resolved statistics: n classes
+    between n+1 increasing edges [m]. A diameter below the first edge falls
+    in class 0 and one above the last in class n-1, so every particle has a
+    class; the edges should span the bed (the population balance grid's
+    edges are the natural choice).
+
+        sizeClasses (0 2e-3 4e-3 1);     // m; default: one class (0 GREAT)
+
+SourceFiles
+    sizeClasses.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sizeClasses_H
+#define sizeClasses_H
+
+#include "scalarList.H"
+#include "dictionary.H"
+
+namespace Foam
+{
+
+class sizeClasses
+{
+    //- Increasing class edges [m]
+    scalarList edges_;
+
+public:
+
+    //- From the optional entry "sizeClasses" of dict
+    explicit sizeClasses(const dictionary& dict);
+
+    label size() const
+    {
+        return edges_.size() - 1;
+    }
+
+    const scalarList& edges() const
+    {
+        return edges_;
+    }
+
+    //- Class of a particle of diameter d [m]
+    label classOf(const scalar d) const;
+
+    //- "c0" ... for column headers
+    word name(const label i) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,103 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::statisticsModels::collisions
+
+Description
+    Particle-particle collisions per compartment and size-class pair
+    (eqs 6.28-6.31). A collision is a contact that begins: the two spheres
+    overlap at the end of a DEM step and did not at its start (positions
+    x - dt v, exact for velocity Verlet), so each event counts once, at its
+    first step, without per-pair memory. A pair that straddles two ranks is
+    counted by the rank that owns the particle with the smaller tag. The
+    collision is put in the compartment of its contact point.
+
+    For the interval (output) and the averaging window (summary), per
+    compartment c and classes i <= j:
+
+        N_col(i,j)                       collisions [-]
+        C_P1(i,j) = N_col/(N_i N_j dt)   collision frequency (eq 6.28, N_i,
+                                         N_j mean numbers in c) [1/s]
+        E_c(i,j)  = mean of 0.5 m_red v_n^2 at contact onset (eqs 6.29-6.31),
+                    m_red = m_i m_j/(m_i + m_j), v_n the relative normal
+                    speed [J]
+        C_P2(i)   = collisions of class-i particles/(N_i dt), the
+                    per-particle collision rate [1/s]
+
+    C_P1 scales as 1/N with the number of particles simulated; the summary
+    therefore also gives collisionKernel = C_P1 * N_sim (N_sim the mean
+    number of particles simulated) [1/s], the rate per particle per unit
+    number fraction of partners, which is what carries over to a real
+    population: C_P1,real = collisionKernel/N_real.
+
+    Requires 'communicate single vel yes' in the DEM script (ghost
+    velocities). No settings.
+
+    Output collisions.dat; summary: in each compartment's dictionary
+    collisions, collisionFrequency, collisionKernel, collisionEnergy (upper
+    triangles i <= j, row by row) and collisionRatePerParticle (per class).
+
+SourceFiles
+    collisions.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef collisions_H
+#define collisions_H
+
+#include "statisticsModel.H"
+#include "intervalAndWindowSums.H"
+
+namespace Foam
+{
+namespace statisticsModels
+{
+
+class collisions
+:
+    public statisticsModel
+{
+    const label nCompartments_;
+    const label nClasses_;
+    const label nPairs_;
+
+    //- Per (compartment, class pair): collisions and summed onset energy
+    intervalAndWindowSums count_;
+    intervalAndWindowSums energy_;
+
+    //- Per (compartment, class): collisions a class-k particle took part in
+    intervalAndWindowSums involvement_;
+
+    //- Flat index of the unordered class pair (i, j)
+    label pair(label i, label j) const;
+
+    //- The quantities of one span from its reduced sums
+    struct rates
+    {
+        scalarList count, frequency, energy, perParticle;
+    };
+    rates evaluate
+    (
+        scalarList count,
+        scalarList energy,
+        scalarList involvement,
+        const scalar duration,
+        const scalarList& meanNumber
+    ) const;
+
+public:
+
+    TypeName("collisions");
+
+    collisions(const dictionary& dict, const granulationStatistics& owner);
+
+    void step(const demStep& s);
+
+    void write(const scalar time);
+
+    void summarise(dictionary& summary) const;
+};
+
+} // End namespace statisticsModels
+} // End namespace Foam
+
+#endif

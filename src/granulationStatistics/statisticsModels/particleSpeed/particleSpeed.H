@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::statisticsModels::particleSpeed
+
+Description
+    Mean particle speed |v| [m/s] per compartment and size class, averaged
+    over every particle and DEM step of the interval (output
+    particleSpeed.dat) and of the averaging window (summary: meanSpeed per
+    class in each compartment's dictionary). No settings.
+
+SourceFiles
+    particleSpeed.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleSpeed_H
+#define particleSpeed_H
+
+#include "statisticsModel.H"
+#include "intervalAndWindowSums.H"
+
+namespace Foam
+{
+namespace statisticsModels
+{
+
+class particleSpeed
+:
+    public statisticsModel
+{
+    //- Per (compartment, class): summed speed and particle-steps
+    intervalAndWindowSums speed_;
+    intervalAndWindowSums samples_;
+
+    static scalarList mean(scalarList sum, scalarList count, const granulationStatistics& owner);
+
+public:
+
+    TypeName("particleSpeed");
+
+    particleSpeed(const dictionary& dict, const granulationStatistics& owner);
+
+    void step(const demStep& s);
+
+    void write(const scalar time);
+
+    void summarise(dictionary& summary) const;
+};
+
+} // End namespace statisticsModels
+} // End namespace Foam
+
+#endif

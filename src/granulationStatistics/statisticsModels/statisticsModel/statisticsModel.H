@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::statisticsModel
+
+Description
+    One kind of granulation statistic (transfer between compartments,
+    collisions, spray residence, ...). A model gets every DEM step, writes
+    one row per output interval, and adds its time-averaged, intensive
+    values to the summary the population balance reads. It never reduces
+    across ranks during a step: local sums are reduced when written.
+
+    Selected by name in the "models" dictionary of
+    constant/granulationStatisticsProperties:
+
+        models
+        {
+            compartmentTransfer {}
+            collisions {}
+        }
+
+SourceFiles
+    statisticsModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef statisticsModel_H
+#define statisticsModel_H
+
+#include "demStep.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+class granulationStatistics;
+
+class statisticsModel
+{
+protected:
+
+    const granulationStatistics& owner_;
+
+public:
+
+    TypeName("statisticsModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        statisticsModel,
+        dictionary,
+        (const dictionary& dict, const granulationStatistics& owner),
+        (dict, owner)
+    );
+
+    statisticsModel(const granulationStatistics& owner);
+
+    statisticsModel(const statisticsModel&) = delete;
+    void operator=(const statisticsModel&) = delete;
+
+    static autoPtr<statisticsModel> New
+    (
+        const word& modelType,
+        const dictionary& dict,
+        const granulationStatistics& owner
+    );
+
+    virtual ~statisticsModel() = default;
+
+    //- Account for one DEM step
+    virtual void step(const demStep& s) = 0;
+
+    //- Write the row of the interval that ends at time, then start a new
+    //  interval (collective: every rank calls it)
+    virtual void write(const scalar time) = 0;
+
+    //- Add the averages over the averaging window to the summary
+    //  (collective)
+    virtual void summarise(dictionary& summary) const = 0;
+};
+
+} // End namespace Foam
+
+#endif
