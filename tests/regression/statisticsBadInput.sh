@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# group: quick
+# Bad granulation statistics settings stop granuDEM before it runs: a clear
+# message naming the entry and the file, a non-zero exit, and no
+# postProcessing output.
+set -uo pipefail
+command -v granuDEM > /dev/null || { echo "FAIL: granuDEM not found"; exit 1; }
+base="$GRANU_PROJECT_DIR/tests/statistics/sprayChord"
+failed=0
+
+expect_refusal() {
+    # expect_refusal NAME WORD EDIT: apply EDIT (sed script) to the statistics
+    # dictionary, or to controlDict when NAME starts with controlDict
+    local name=$1 word=$2 edit=$3 file=constant/granulationStatisticsProperties
+    [[ $name == controlDict* ]] && file=system/controlDict
+    rm -rf "$name"; cp -r "$base" "$name"
+    sed -i "$edit" "$name/$file"
+    out=$(cd "$name" && granuDEM 2>&1); status=$?
+    if [ $status -ne 0 ] && [[ $out == *"$word"* ]] && [[ $out == *"$(basename $file)"* ]] && [ ! -e "$name/postProcessing" ]; then
+        echo "ok   $name: exit $status, message names '$word' and $(basename $file)"
+    else
+        echo "FAIL $name: exit $status, wanted '$word' and $(basename $file) in:"; echo "$out" | grep -A4 "FATAL" | head -8
+        failed=1
+    fi
+}
+
+expect_refusal unknownRegionType   "Unknown region type sphere" 's/type box;/type sphere;/'
+expect_refusal coneHalfAngle       "halfAngle"                  's/halfAngle 30;/halfAngle 95;/'
+expect_refusal negativeLength      "length"                     's/length 0.3;/length -0.3;/'
+expect_refusal noCompartments      "compartments"               '/^compartments/,/^}/d'
+expect_refusal decreasingClasses   "sizeClasses"                's/^models/sizeClasses (0 2e-3 1e-3);\nmodels/'
+expect_refusal unknownModel        "Unknown granulation statistics model"  's/sprayResidence$/sprayTime/'
+expect_refusal missingMaxTime      "maxTime"                    '/maxTime/d'
+expect_refusal controlDictDeltaT   "deltaT"                     's/^deltaT .*/deltaT 1.5e-5;/'
+exit $failed
