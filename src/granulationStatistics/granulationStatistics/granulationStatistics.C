@@ -364,7 +364,7 @@ Foam::OFstream& Foam::granulationStatistics::file
 }
 
 
-Foam::string Foam::granulationStatistics::columns() const
+Foam::string Foam::granulationStatistics::columns(const word& prefix) const
 {
     const wordList names(compartmentNames());
     string header;
@@ -372,7 +372,7 @@ Foam::string Foam::granulationStatistics::columns() const
     {
         for (label k = 0; k < classes_.size(); ++k)
         {
-            header += " " + c + "_" + classes_.name(k);
+            header += " " + prefix + c + "_" + classes_.name(k);
         }
     }
     return header;

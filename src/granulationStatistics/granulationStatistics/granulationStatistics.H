@@ -256,8 +256,8 @@ public:
         //  only the master rank writes
         OFstream& file(const word& name, const string& header) const;
 
-        //- Column names "<compartment>_<class>" for every pair
-        string columns() const;
+        //- Column names "<prefix><compartment>_<class>" for every pair
+        string columns(const word& prefix = word::null) const;
 
         const fileName& dictFile() const
         {
