@@ -28,12 +28,6 @@ Grid geometricGrid(double vMin, double vMax)
     return solidOnlyGrid(Axis::geometric(vMin, ratio, static_cast<int>(std::ceil(std::log(vMax / vMin) / std::log(ratio))) + 1));
 }
 
-EmbeddedRungeKutta accurate()
-{
-    EmbeddedRungeKuttaSettings settings;
-    settings.relTol = 1e-8;
-    return EmbeddedRungeKutta(dormandPrince54(), settings);
-}
 
 } // namespace
 
@@ -49,7 +43,7 @@ int main()
         const VolumeSelection selection(grid, 1.0);
         Model model;
         model.add(std::make_unique<Breakage>(grid, 1, selection));
-        solve(model, state, 0.0, t, accurate());
+        solve(model, state, 0.0, t, dormandPrince(1e-8));
         const double m0 = moment(grid, state, 0) + state.offGrid(0, TallyNumber);
         // dM0/dt = M1 exactly for binary breakage with S = v.
         check.relative("Ziff-McGrady M0 = M0(0) + M1 t", m0, m0Start + m1Start * t, 1e-4);
@@ -71,7 +65,7 @@ int main()
         Model model;
         model.add(std::make_unique<Aggregation>(grid, 1, kernel));
         model.add(std::make_unique<Breakage>(grid, 1, selection));
-        solve(model, state, 0.0, t, accurate());
+        solve(model, state, 0.0, t, dormandPrince(1e-8));
         const double nInf = std::sqrt(2.0 * s1 * m1 / beta0);
         const double th = std::tanh(beta0 * nInf * t / 2.0);
         const double nExact = nInf * (n0 + nInf * th) / (nInf + n0 * th);

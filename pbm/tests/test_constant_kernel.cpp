@@ -39,9 +39,7 @@ ExponentialRun runExponential(int q, double tau)
     const ConstantKernel kernel(1.0);
     Model model;
     model.add(std::make_unique<Aggregation>(grid, 1, kernel));
-    EmbeddedRungeKuttaSettings settings;
-    settings.relTol = 1e-8;
-    const StepReport report = solve(model, state, 0.0, tau, EmbeddedRungeKutta(dormandPrince54(), settings));
+    const StepReport report = solve(model, state, 0.0, tau, dormandPrince(1e-8));
 
     const std::vector<double> exact = cellNumbers(grid.axis(Solid), constantKernelExponential(1.0, 1.0, tau));
     ExponentialRun r;

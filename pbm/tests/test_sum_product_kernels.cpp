@@ -42,9 +42,7 @@ Result run(double vMax, double t, const std::function<std::unique_ptr<Aggregatio
     const auto kernel = makeKernel(grid);
     Model model;
     model.add(std::make_unique<Aggregation>(grid, 1, *kernel));
-    EmbeddedRungeKuttaSettings settings;
-    settings.relTol = 1e-8;
-    solve(model, state, 0.0, t, EmbeddedRungeKutta(dormandPrince54(), settings));
+    solve(model, state, 0.0, t, dormandPrince(1e-8));
     return {std::move(grid), std::move(state), m0, m1};
 }
 

@@ -1,5 +1,7 @@
 #include "integrators/EmbeddedRungeKutta.hpp"
 
+#include "mechanisms/Mechanism.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -62,12 +64,22 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
                 << " s";
             throw IntegrationError(msg.str());
         }
-        for (int i = 1; i < stages; ++i) {
+        bool stagesDefined = true;
+        for (int i = 1; i < stages && stagesDefined; ++i) {
             trial.values() = state.values();
             for (int j = 0; j < i; ++j)
                 if (tableau_.a[i][j] != 0.0) trial.values() += (h * tableau_.a[i][j]) * k[j].values();
-            rate(trial, k[i]);
+            try {
+                rate(trial, k[i]);
+            } catch (const UndefinedRate&) {
+                stagesDefined = false; // a trial stage went beyond what the step can reach
+            }
             ++report.evaluations;
+        }
+        if (!stagesDefined) {
+            ++report.rejected;
+            h *= 0.5;
+            continue;
         }
         Eigen::VectorXd next = state.values();
         Eigen::VectorXd error = Eigen::VectorXd::Zero(next.size());

@@ -9,7 +9,8 @@
 // density more negative than -absTol is rejected and halved. (A bin that is
 // empty at the start of a step can come out of a high-order step at -1e-20:
 // that is the method's truncation error, below the tolerance asked for, and
-// it is kept as computed rather than clipped.) The first step is a hundredth of
+// it is kept as computed rather than clipped.) A trial stage on which a
+// mechanism's rate is undefined (UndefinedRate) also rejects and halves. The first step is a hundredth of
 // the emptying time of the fastest bin. Falling below minStep is an error.
 #include <vector>
 

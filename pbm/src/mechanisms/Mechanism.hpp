@@ -3,12 +3,21 @@
 // change. It never knows which integrator calls it; mechanisms a case does not
 // switch on are simply not in the model.
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "state/PopulationState.hpp"
 
 namespace pbm {
+
+// Thrown by a mechanism for a state on which its rate is not defined (for
+// example a spray compartment without granules). An integrator may meet such
+// a state only as a trial stage of a step that is too large.
+class UndefinedRate : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 class Mechanism {
 public:

@@ -1,5 +1,7 @@
 #include "redistribution/CellAverage.hpp"
 
+#include <algorithm>
+
 namespace pbm {
 
 AxisSplit splitAverage(const Axis& axis, int cell, double average)
@@ -16,28 +18,28 @@ AxisSplit splitAverage(const Axis& axis, int cell, double average)
     return {cell - 1, cell, w, 1.0 - w};
 }
 
-CellAverageBirths::CellAverageBirths(const Grid& grid)
-    : grid_(&grid), number_(Eigen::ArrayXd::Zero(grid.binCount())), solid_(number_), liquid_(number_), gas_(number_)
-{
-}
+CellAverageBirths::CellAverageBirths(const Grid& grid) : grid_(&grid), packets_(grid.binCount() + 1, Packet{0, 0, 0, 0}) {}
 
-void CellAverageBirths::clear()
-{
-    number_.setZero(); solid_.setZero(); liquid_.setZero(); gas_.setZero();
-}
+void CellAverageBirths::clear() { std::fill(packets_.begin(), packets_.end(), Packet{0, 0, 0, 0}); }
 
 void CellAverageBirths::placeInto(PopulationState& rate, int compartment) const
 {
     const Grid& grid = *grid_;
     auto numberRate = rate.number(compartment);
+    const Packet& beyond = packets_[beyondGrid()];
+    rate.offGrid(compartment, TallyNumber) += beyond.number;
+    rate.offGrid(compartment, TallySolid) += beyond.solid;
+    rate.offGrid(compartment, TallyLiquid) += beyond.liquid;
+    rate.offGrid(compartment, TallyGas) += beyond.gas;
     for (int cell = 0; cell < grid.binCount(); ++cell) {
-        const double n = number_[cell];
+        const Packet& p = packets_[cell];
+        const double n = p.number;
         if (n == 0.0) continue;
         const auto ijk = grid.indices(cell);
         const AxisSplit split[3] = {
-            splitAverage(grid.axis(Solid), ijk[0], solid_[cell] / n),
-            splitAverage(grid.axis(Liquid), ijk[1], liquid_[cell] / n),
-            splitAverage(grid.axis(Gas), ijk[2], gas_[cell] / n)};
+            splitAverage(grid.axis(Solid), ijk[0], p.solid / n),
+            splitAverage(grid.axis(Liquid), ijk[1], p.liquid / n),
+            splitAverage(grid.axis(Gas), ijk[2], p.gas / n)};
         for (int corner = 0; corner < 8; ++corner) {
             int idx[3];
             double w = n;

@@ -9,6 +9,8 @@
 // Below the first pivot the bracketing "pivot" is the origin of that
 // coordinate: that share cannot be held on the grid and goes to the off-grid
 // tally, with its number and volumes, so that nothing is lost silently.
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "grid/Grid.hpp"
@@ -24,23 +26,30 @@ struct AxisSplit {
 AxisSplit splitAverage(const Axis& axis, int cell, double average);
 
 // Accumulates packets of new granules per cell, then places them on pivots.
+// Cell index beyondGrid() collects granules past the end of the grid; they go
+// to the off-grid tally as they are.
 class CellAverageBirths {
 public:
+    struct Packet {
+        double number, solid, liquid, gas;
+    };
     explicit CellAverageBirths(const Grid& grid);
+    int beyondGrid() const { return static_cast<int>(packets_.size()) - 1; }
     void clear();
     void add(int cell, double number, double solid, double liquid, double gas)
     {
-        number_[cell] += number;
-        solid_[cell] += solid;
-        liquid_[cell] += liquid;
-        gas_[cell] += gas;
+        Packet& p = packets_[cell];
+        p.number += number;
+        p.solid += solid;
+        p.liquid += liquid;
+        p.gas += gas;
     }
     // Adds the placed births to one compartment's number rate and off-grid tally.
     void placeInto(PopulationState& rate, int compartment) const;
 
 private:
     const Grid* grid_;
-    Eigen::ArrayXd number_, solid_, liquid_, gas_;
+    std::vector<Packet> packets_;
 };
 
 } // namespace pbm

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "grid/Grid.hpp"
-#include "integrators/Integrator.hpp"
+#include "integrators/EmbeddedRungeKutta.hpp"
 #include "mechanisms/Mechanism.hpp"
 #include "redistribution/CellAverage.hpp"
 #include "state/PopulationState.hpp"
@@ -57,6 +57,13 @@ inline double moment(const pbm::Grid& grid, const pbm::PopulationState& state, i
     double m = 0.0;
     for (int b = 0; b < grid.binCount(); ++b) m += state.number(0)[b] * std::pow(grid.volume(b), k);
     return m;
+}
+
+inline pbm::EmbeddedRungeKutta dormandPrince(double relTol)
+{
+    pbm::EmbeddedRungeKuttaSettings settings;
+    settings.relTol = relTol;
+    return pbm::EmbeddedRungeKutta(pbm::dormandPrince54(), settings);
 }
 
 inline pbm::StepReport solve(const pbm::Model& model, pbm::PopulationState& state, double t0, double t1,

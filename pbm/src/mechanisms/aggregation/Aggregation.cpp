@@ -6,58 +6,51 @@ Aggregation::Aggregation(const Grid& grid, int compartmentCount, const Aggregati
     : grid_(&grid), tables_(compartmentCount), births_(grid)
 {
     const int n = grid.binCount();
+    for (int b = 0; b < n; ++b) pivots_.push_back({grid.solid(b), grid.liquid(b), grid.gas(b)});
     for (int c = 0; c < compartmentCount; ++c) {
         PairTable& t = tables_[c];
         t.rowStart.assign(n + 1, 0);
         for (int a = 0; a < n; ++a) {
-            t.rowStart[a] = static_cast<int>(t.partner.size());
+            t.rowStart[a] = static_cast<int>(t.pairs.size());
             for (int b = a; b < n; ++b) {
                 const double beta = kernel.value(c, a, b);
                 if (beta == 0.0) continue;
                 const int i = grid.axis(Solid).cellOf(grid.solid(a) + grid.solid(b));
                 const int j = grid.axis(Liquid).cellOf(grid.liquid(a) + grid.liquid(b));
                 const int k = grid.axis(Gas).cellOf(grid.gas(a) + grid.gas(b));
-                t.partner.push_back(b);
-                t.destination.push_back(i < 0 || j < 0 || k < 0 ? -1 : grid.index(i, j, k));
-                t.eventRate.push_back(a == b ? 0.5 * beta : beta);
+                t.pairs.push_back({b, i < 0 || j < 0 || k < 0 ? births_.beyondGrid() : grid.index(i, j, k),
+                                   a == b ? 0.5 * beta : beta});
             }
         }
-        t.rowStart[n] = static_cast<int>(t.partner.size());
+        t.rowStart[n] = static_cast<int>(t.pairs.size());
     }
 }
 
 void Aggregation::addRate(const PopulationState& state, PopulationState& rate) const
 {
-    const Grid& grid = *grid_;
+    const int bins = grid_->binCount();
+    const Point* x = pivots_.data();
     for (int c = 0; c < state.compartmentCount(); ++c) {
         const PairTable& t = tables_[c];
-        const auto number = state.number(c);
-        auto numberRate = rate.number(c);
+        const double* number = state.number(c).data();
+        double* numberRate = rate.number(c).data();
+        const Pair* pairs = t.pairs.data();
         births_.clear();
-        for (int a = 0; a < grid.binCount(); ++a) {
+        for (int a = 0; a < bins; ++a) {
             const double na = number[a];
             if (na == 0.0) continue;
-            const double sa = grid.solid(a), la = grid.liquid(a), ga = grid.gas(a);
+            const Point xa = x[a];
             double lossA = 0.0;
             for (int p = t.rowStart[a]; p < t.rowStart[a + 1]; ++p) {
-                const int b = t.partner[p];
+                const Pair pair = pairs[p];
+                const int b = pair.partner;
                 // Aggregation events per unit time between bins a and b: each
                 // removes one granule from a and one from b and forms one.
-                const double events = t.eventRate[p] * na * number[b];
+                const double events = pair.eventRate * na * number[b];
                 lossA += events;
                 numberRate[b] -= events;
-                const double s = events * (sa + grid.solid(b));
-                const double l = events * (la + grid.liquid(b));
-                const double g = events * (ga + grid.gas(b));
-                const int cell = t.destination[p];
-                if (cell >= 0) {
-                    births_.add(cell, events, s, l, g);
-                } else {
-                    rate.offGrid(c, TallyNumber) += events;
-                    rate.offGrid(c, TallySolid) += s;
-                    rate.offGrid(c, TallyLiquid) += l;
-                    rate.offGrid(c, TallyGas) += g;
-                }
+                births_.add(pair.destination, events, events * (xa.s + x[b].s), events * (xa.l + x[b].l),
+                            events * (xa.g + x[b].g));
             }
             numberRate[a] -= lossA;
         }

@@ -19,16 +19,23 @@ public:
     Aggregation(const Grid& grid, int compartmentCount, const AggregationKernel& kernel);
     std::string name() const override { return "aggregation"; }
     void addRate(const PopulationState& state, PopulationState& rate) const override;
-    std::size_t pairCount(int compartment) const { return tables_[compartment].partner.size(); }
+    std::size_t pairCount(int compartment) const { return tables_[compartment].pairs.size(); }
 
 private:
+    struct Pair {
+        int partner;      // b
+        int destination;  // cell of the aggregate (beyondGrid() when off the grid)
+        double eventRate; // beta(a,b), halved when a == b
+    };
     struct PairTable {
-        std::vector<int> rowStart;       // pairs (a, b >= a) of bin a: [rowStart[a], rowStart[a+1])
-        std::vector<int> partner;        // b
-        std::vector<int> destination;    // cell of the aggregate, -1 when off the grid
-        std::vector<double> eventRate;   // beta(a,b), halved when a == b
+        std::vector<int> rowStart; // pairs (a, b >= a) of bin a: [rowStart[a], rowStart[a+1])
+        std::vector<Pair> pairs;
+    };
+    struct Point {
+        double s, l, g;
     };
     const Grid* grid_;
+    std::vector<Point> pivots_; // bin coordinates, packed for the inner loop
     std::vector<PairTable> tables_;
     mutable CellAverageBirths births_; // scratch space, reused between evaluations
 };

@@ -22,7 +22,7 @@ void LiquidAddition::addRate(const PopulationState& state, PopulationState& rate
     for (const SprayTarget& target : targets_) {
         const double weighted = (state.number(target.compartment).array() * weight_).sum();
         if (!(weighted > 0.0))
-            throw std::runtime_error("liquid addition: no granules in spray compartment "
+            throw UndefinedRate("liquid addition: no granules in spray compartment "
                                      + std::to_string(target.compartment) + " to take the liquid");
         const Eigen::ArrayXd velocity = (liquidRate_ * target.fraction / weighted) * weight_;
         addAdvection(*grid_, Liquid, velocity, state, target.compartment, rate);
