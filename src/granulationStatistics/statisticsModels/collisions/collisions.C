@@ -230,8 +230,6 @@ void Foam::statisticsModels::collisions::write(const scalar time)
 void Foam::statisticsModels::collisions::summarise(dictionary& summary) const
 {
     const scalarList meanNumber(owner_.windowMeanNumber());
-    scalar simulated = 0;
-    for (const scalar n : meanNumber) simulated += n;
 
     const rates window
     (
@@ -249,10 +247,16 @@ void Foam::statisticsModels::collisions::summarise(dictionary& summary) const
         const SubList<scalar> frequency(window.frequency, nPairs_, c*nPairs_);
         const SubList<scalar> energy(window.energy, nPairs_, c*nPairs_);
         const SubList<scalar> perParticle(window.perParticle, nClasses_, c*nClasses_);
+        // Particles in the compartment: the intensive kernel's scale
+        scalar inCompartment = 0;
+        for (label i = 0; i < nClasses_; ++i)
+        {
+            inCompartment += meanNumber[owner_.index(c, i)];
+        }
         dictionary& d = summary.subDictOrAdd(names[c]);
         d.add("collisions", scalarList(count));
         d.add("collisionFrequency", scalarList(frequency));
-        d.add("collisionKernel", scalarList(simulated*scalarList(frequency)));
+        d.add("collisionKernel", scalarList(inCompartment*scalarList(frequency)));
         d.add("collisionEnergy", scalarList(energy));
         d.add("collisionRatePerParticle", scalarList(perParticle));
     }

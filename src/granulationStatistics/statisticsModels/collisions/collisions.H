@@ -24,10 +24,11 @@ Description
                     per-particle collision rate [1/s]
 
     C_P1 scales as 1/N with the number of particles simulated; the summary
-    therefore also gives collisionKernel = C_P1 * N_sim (N_sim the mean
-    number of particles simulated) [1/s], the rate per particle per unit
-    number fraction of partners, which is what carries over to a real
-    population: C_P1,real = collisionKernel/N_real.
+    therefore also gives collisionKernel = C_P1 * N_c (N_c the mean number
+    of particles in the compartment) [1/s], the collision rate of one
+    particle per unit number fraction of partners in its compartment, which
+    is what carries over to a real population: C_P1,real = collisionKernel
+    / N_c,real (pbm/src/physics/CollisionScaling.hpp, the same convention).
 
     Requires 'communicate single vel yes' in the DEM script (ghost
     velocities). No settings.
