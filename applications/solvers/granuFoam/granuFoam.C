@@ -46,7 +46,7 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
 
     // Fluid forces for the first DEM interval, void fraction at start
-    coupling.exchange(U, p, nu);
+    coupling.exchange(U, p, nu, voidFractionPhi);
     #include "updateVoidFractionFlux.H"
 
     Info<< "\nStarting time loop\n" << endl;
@@ -60,7 +60,7 @@ int main(int argc, char *argv[])
 
         laminarTransport.correct();
         nu = laminarTransport.nu();
-        coupling.exchange(U, p, nu);
+        coupling.exchange(U, p, nu, voidFractionPhi);
         #include "updateVoidFractionFlux.H"
 
         coupling.startPhase();

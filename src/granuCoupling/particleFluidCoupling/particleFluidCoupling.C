@@ -207,22 +207,25 @@ Foam::particleFluidCoupling::particleFluidCoupling
     }
 
     checkTimeSteps(mesh.time());
+}
 
-    if (Pstream::master())
-    {
-        const fileName dir
-        (
-            mesh.time().globalPath()/"postProcessing"/"granuFoam"
-           /mesh.time().timeName()
-        );
-        mkDir(dir);
-        log_.reset(new OFstream(dir/"coupling.dat"));
-        log_()
-            << "# time[s] particles leftMesh voidFractionFloored"
-            << " pressureDrop[Pa]"
-            << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
-            << " wallForces[s] wallFluid[s]" << nl;
-    }
+
+void Foam::particleFluidCoupling::openLog()
+{
+    // Opened at the first coupled step, after every start-up check passed:
+    // a refused case leaves no output behind
+    const fileName dir
+    (
+        mesh_.time().globalPath()/"postProcessing"/"granuFoam"
+       /Time::timeName(mesh_.time().startTime().value())
+    );
+    mkDir(dir);
+    log_.reset(new OFstream(dir/"coupling.dat"));
+    log_()
+        << "# time[s] particles leftMesh voidFractionFloored"
+        << " pressureDrop[Pa]"
+        << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
+        << " wallForces[s] wallFluid[s]" << nl;
 }
 
 
@@ -472,7 +475,8 @@ void Foam::particleFluidCoupling::computeForces
 (
     const volVectorField& U,
     const volScalarField& p,
-    const volScalarField& nu
+    const volScalarField& nu,
+    const surfaceScalarField& voidFractionPhi
 )
 {
     const scalar rho = rho_.value();
@@ -487,9 +491,19 @@ void Foam::particleFluidCoupling::computeForces
         tdivTau = fvc::laplacian(nu, U) + fvc::div(nu*dev2(T(fvc::grad(U))));
     }
 
+    // The fluid velocity the particles see: the superficial velocity of
+    // the conservative face fluxes over the void fraction. The cell-centred
+    // U departs from it where the drag jumps (bed edges, distributor), and
+    // the drag there would be wrong.
+    const volVectorField fluxVelocity
+    (
+        "fluxVelocity",
+        fvc::reconstruct(voidFractionPhi)/voidFraction_
+    );
+
     autoPtr<interpolation<vector>> UAt
     (
-        interpolation<vector>::New(interpolationScheme_, U)
+        interpolation<vector>::New(interpolationScheme_, fluxVelocity)
     );
     autoPtr<interpolation<scalar>> epsAt
     (
@@ -549,8 +563,10 @@ void Foam::particleFluidCoupling::computeForces
             toDem.implicitCoefficient[i] = Kp;
             toDem.fluidVelocity[i] = Uf;
             toDem.explicitForce[i] = fromFluid + particleOnly;
+            // Implicit in U, deferred correction to the flux velocity:
+            // converged, the fluid feels exactly -K (u_flux - v)
             K[celli] += Kp;
-            F[celli] += Kp*v - fromFluid;
+            F[celli] += Kp*(v + U[celli] - fluxVelocity[celli]) - fromFluid;
         }
         else
         {
@@ -576,7 +592,8 @@ void Foam::particleFluidCoupling::exchange
 (
     const volVectorField& U,
     const volScalarField& p,
-    const volScalarField& nu
+    const volScalarField& nu,
+    const surfaceScalarField& voidFractionPhi
 )
 {
     startPhase();
@@ -590,7 +607,7 @@ void Foam::particleFluidCoupling::exchange
     endPhase(locateTime);
 
     startPhase();
-    computeForces(U, p, nu);
+    computeForces(U, p, nu, voidFractionPhi);
 }
 
 
@@ -643,6 +660,10 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
     const Time& runTime = mesh_.time();
     const scalar dp = pressureDrop(p);
 
+    if (Pstream::master() && !log_.valid())
+    {
+        openLog();
+    }
     if (log_.valid())
     {
         log_()

@@ -145,10 +145,14 @@ private:
         (
             const volVectorField& U,
             const volScalarField& p,
-            const volScalarField& nu
+            const volScalarField& nu,
+            const surfaceScalarField& voidFractionPhi
         );
 
         scalar pressureDrop(const volScalarField& p) const;
+
+        //- Start postProcessing/granuFoam/<startTime>/coupling.dat
+        void openLog();
 
 public:
 
@@ -180,11 +184,13 @@ public:
     void evolveParticles();
 
     //- Particle state to the fluid, forces to the DEM
+    //  (voidFractionPhi: fluid-phase volume flux of the last fluid solve)
     void exchange
     (
         const volVectorField& U,
         const volScalarField& p,
-        const volScalarField& nu
+        const volScalarField& nu,
+        const surfaceScalarField& voidFractionPhi
     );
 
     //- Momentum the particles exchange with the fluid (kinematic, per

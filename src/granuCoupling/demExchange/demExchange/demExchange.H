@@ -80,7 +80,8 @@ public:
     //- Advance the DEM by nSteps of its own time step
     virtual void run(const label nSteps) = 0;
 
-    //- Fill particles (tag, position, velocity, radius; cell is left -1)
+    //- Fill particles (tag, position in the primary periodic image,
+    //  velocity, radius; cell is left -1)
     virtual void receive(demParticles& particles) = 0;
 
     //- Hand the forces back; an entry belongs to the rank whose cell

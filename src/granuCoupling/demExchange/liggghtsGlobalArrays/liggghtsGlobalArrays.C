@@ -9,6 +9,7 @@
 #include "input.h"
 #include "update.h"
 #include "atom.h"
+#include "domain.h"
 #include "modify.h"
 #include "fix_property_global.h"
 #include "memory.h"
@@ -289,12 +290,24 @@ void Foam::demExchanges::liggghtsGlobalArrays::receive(demParticles& particles)
     particles.cell.setSize(n);
     particles.cell = -1;
 
+    // LIGGGHTS maps atoms back into a periodic box only when it rebuilds
+    // its neighbour lists; the mesh holds the primary image only.
+    const LAMMPS_NS::Domain& box = *lmp_->domain;
+
     n = 0;
     for (label t = 0; t < maxTag; ++t)
     {
         if (radius_[t][0] > 0)
         {
             particles.tag[n] = t + 1;
+            for (direction d = 0; d < 3; ++d)
+            {
+                double& x = position_[t][d];
+                if (box.periodicity[d])
+                {
+                    x -= box.prd[d]*std::floor((x - box.boxlo[d])/box.prd[d]);
+                }
+            }
             particles.position[n] =
                 vector(position_[t][0], position_[t][1], position_[t][2]);
             particles.velocity[n] =

@@ -1,0 +1,97 @@
+#!/bin/bash
+# group: quick
+# Each start-up refusal of granuFoam, triggered by a small edit of the
+# settlingParticle case: the run must exit non-zero, name the offending
+# setting and its file, and leave no coupling output behind. Particles
+# leaving the mesh: fatal by default, removed and counted with 'remove'.
+command -v granuFoam >/dev/null || { echo "badInput: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
+work="$(mktemp -d)" || exit 1
+trap 'rm -rf "$work"' EXIT
+tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/settlingParticle"
+failures=0
+
+# fresh_case <name>: the Re1 settling case in $work/<name>, meshed
+fresh_case() {
+    dir="$work/$1"
+    cp -r "$tutorial/case" "$dir" && cp "$tutorial/parameters/Re1" "$dir/caseParameters" \
+        && mkdir -p "$dir/DEM/post" && (cd "$dir" && blockMesh > log.blockMesh 2>&1)
+}
+
+# expect_refusal <name> <pattern>...: granuFoam fails, every pattern is in its output
+expect_refusal() {
+    name="$1"; shift
+    (cd "$work/$name" && granuFoam > log.granuFoam 2>&1)
+    rc=$?
+    ok=1
+    [ "$rc" -ne 0 ] || ok=0
+    for pattern in "$@"
+    do
+        grep -q -- "$pattern" "$work/$name/log.granuFoam" || { ok=0; echo "badInput: $name: message lacks '$pattern'"; }
+    done
+    [ ! -e "$work/$name/postProcessing/granuFoam/0/coupling.dat" ] || { ok=0; echo "badInput: $name: left postProcessing output"; }
+    if [ "$ok" -eq 1 ]
+    then
+        echo "badInput: $name: exit $rc, message: $(grep -m1 -A2 'FATAL' "$work/$name/log.granuFoam" | tail -n +2 | tr -s '\n ' ' ' | cut -c1-200) PASS"
+    else
+        echo "badInput: $name: exit $rc FAIL"; failures=$((failures + 1))
+        tail -15 "$work/$name/log.granuFoam"
+    fi
+}
+
+fresh_case rayleigh && sed -i 's/^demTimeStep .*/demTimeStep 2e-5;/; s/^couplingInterval .*/couplingInterval 1e-4;/' "$work/rayleigh/caseParameters"
+expect_refusal rayleigh "DEM timestep 2e-05 s in \"DEM/in.liggghts\"" "Rayleigh time" "couplingProperties"
+
+fresh_case wholeSteps && sed -i 's/^couplingInterval .*/couplingInterval 1.03e-4;/' "$work/wholeSteps/caseParameters"
+expect_refusal wholeSteps "couplingInterval 0.000103 s in" "constant/couplingProperties" "not a whole number of DEM steps"
+
+fresh_case cfdStep && sed -i 's/^deltaT .*/deltaT 2e-4;/' "$work/cfdStep/system/controlDict"
+expect_refusal cfdStep "deltaT 0.0002 s in" "system/controlDict" "couplingInterval"
+
+fresh_case adjustTimeStep && sed -i 's/^adjustTimeStep .*/adjustTimeStep yes;/' "$work/adjustTimeStep/system/controlDict"
+expect_refusal adjustTimeStep "adjustTimeStep yes in" "system/controlDict"
+
+fresh_case smallCells && sed -i 's/^nCellsHigh .*/nCellsHigh 2000;/' "$work/smallCells/caseParameters" && (cd "$work/smallCells" && blockMesh > log.blockMesh 2>&1)
+expect_refusal smallCells "minCellSizeRatio 3" "voidFractionModel centre" "constant/couplingProperties"
+
+fresh_case noCouplingFix && sed -i '/couple\/cfd\/force\/implicit/d' "$work/noCouplingFix/DEM/in.liggghts"
+expect_refusal noCouplingFix "couple/cfd/force/implicit" "DEM/in.liggghts" "demScript"
+
+fresh_case noScript && sed -i 's|^demScript .*|demScript "DEM/in.missing";|' "$work/noScript/constant/couplingProperties"
+expect_refusal noScript "DEM/in.missing" "demScript" "couplingProperties"
+
+fresh_case unknownDrag && sed -i 's/^dragModel .*/dragModel Stokes;/' "$work/unknownDrag/constant/couplingProperties"
+expect_refusal unknownDrag "Unknown dragModel Stokes" "couplingProperties" "Gidaspow"
+
+fresh_case unknownCoupling && sed -i 's/^momentumCoupling .*/momentumCoupling semi;/' "$work/unknownCoupling/constant/couplingProperties"
+expect_refusal unknownCoupling "momentumCoupling semi" "couplingProperties"
+
+fresh_case missingScriptKey && sed -i '/^demScript/d' "$work/missingScriptKey/constant/couplingProperties"
+expect_refusal missingScriptKey "demScript" "couplingProperties"
+
+# A mesh lower than the particle's start height: the particle is outside
+fresh_case leavingFatal && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "$work/leavingFatal/caseParameters" \
+    && sed -i 's/region          domain block 0 ${width} 0 ${width} 0 ${height}/region          domain block 0 ${width} 0 ${width} 0 0.02/' "$work/leavingFatal/DEM/in.liggghts" \
+    && (cd "$work/leavingFatal" && blockMesh > log.blockMesh 2>&1)
+expect_refusal leavingFatal "1 particle(s) left the mesh" "particlesLeavingMesh fatal" "couplingProperties"
+
+# The same with 'remove' and a second particle inside the mesh (LIGGGHTS
+# cannot run without particles): the run goes on, the first is deleted and counted
+cp -r "$work/leavingFatal" "$work/leavingRemove" && rm -f "$work/leavingRemove/log.granuFoam"
+sed -i 's/^set             atom 1 diameter.*/&\ncreate_atoms    1 single ${xc} ${xc} 0.01 units box\nset             atom 2 diameter ${dp} density ${rhop}/' "$work/leavingRemove/DEM/in.liggghts"
+sed -i 's/^particlesLeavingMesh .*/particlesLeavingMesh remove;/' "$work/leavingRemove/constant/couplingProperties"
+sed -i 's/^endTime .*/endTime 0.001;/' "$work/leavingRemove/caseParameters"
+sed -i '/^variable        zp/d; /^variable        vz/d; /^fix             history/d' "$work/leavingRemove/DEM/in.liggghts"
+(cd "$work/leavingRemove" && granuFoam > log.granuFoam 2>&1)
+rc=$?
+last="$(tail -1 "$work/leavingRemove/postProcessing/granuFoam/0/coupling.dat" 2>/dev/null)"
+set -- $last
+if [ "$rc" -eq 0 ] && [ "$2" = 1 ] && [ "$3" = 1 ]
+then
+    echo "badInput: leavingRemove: exit 0, particles $2 (reference 1), left the mesh $3 (reference 1) PASS"
+else
+    echo "badInput: leavingRemove: exit $rc, last log line '$last' (expected 1 particle, 1 left) FAIL"; failures=$((failures + 1))
+    tail -15 "$work/leavingRemove/log.granuFoam"
+fi
+
+[ "$failures" -eq 0 ] && echo "badInput: PASSED" || echo "badInput: FAILED ($failures)"
+exit "$failures"
