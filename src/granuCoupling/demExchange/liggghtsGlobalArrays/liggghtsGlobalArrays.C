@@ -349,24 +349,10 @@ void Foam::demExchanges::liggghtsGlobalArrays::send
         }
     }
 
-    // The DEM rank holding a particle is not necessarily the fluid rank
-    // that computed its force: every rank gets the whole arrays.
-    MPI_Allreduce
-    (
-        MPI_IN_PLACE, implicitCoefficient_[0], arraySize_,
-        MPI_DOUBLE, MPI_SUM, demComm_
-    );
-    MPI_Allreduce
-    (
-        MPI_IN_PLACE, fluidVelocity_[0], 3*arraySize_,
-        MPI_DOUBLE, MPI_SUM, demComm_
-    );
-    MPI_Allreduce
-    (
-        MPI_IN_PLACE, explicitForce_[0], 3*arraySize_,
-        MPI_DOUBLE, MPI_SUM, demComm_
-    );
-
+    // Each entry is set on the one fluid rank that owns the particle and
+    // zero elsewhere: LIGGGHTS' pull sums the arrays over the ranks
+    // (allreduce), so every DEM rank gets its particles' forces whichever
+    // fluid rank computed them.
     data_of_to_liggghts
     (
         "Ksl", "scalar-atom", lmp_, implicitCoefficient_, "double"
