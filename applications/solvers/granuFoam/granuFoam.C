@@ -29,6 +29,8 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "pimpleControl.H"
 #include "particleFluidCoupling.H"
+#include "particleFluidHeatExchange.H"
+#include "heatBalance.H"
 
 int main(int argc, char *argv[])
 {
@@ -43,6 +45,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
+    #include "createHeatFields.H"
     #include "initContinuityErrs.H"
 
     // Fluid forces for the first DEM interval, void fraction at start
@@ -74,6 +77,8 @@ int main(int argc, char *argv[])
             }
         }
         coupling.endPhase(particleFluidCoupling::fluidTime);
+
+        #include "TEqn.H"
 
         coupling.write(p);
         runTime.write();

@@ -175,6 +175,18 @@ public:
         return rho_;
     }
 
+    //- The DEM exchange and the particles located at the last exchange
+    //  (for the heat coupling, src/granuHeat)
+    const demExchange& dem() const
+    {
+        return exchange_();
+    }
+
+    const demParticles& particles() const
+    {
+        return particles_;
+    }
+
     bool modelA() const
     {
         return formulation_ == momentumFormulationType::modelA;

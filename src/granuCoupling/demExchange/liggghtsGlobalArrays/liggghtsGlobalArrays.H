@@ -99,6 +99,12 @@ public:
     void send(const demParticles& particles, const particleForces& forces);
     void remove(const labelUList& tags);
     void write(const word& timeName);
+
+    //- The LIGGGHTS instance, for exchanges sharing it (src/granuHeat)
+    LAMMPS_NS::LAMMPS& engine() const
+    {
+        return *lmp_;
+    }
 };
 
 } // End namespace demExchanges

@@ -1,0 +1,38 @@
+#include "nusseltModel.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(nusseltModel, 0);
+    defineRunTimeSelectionTable(nusseltModel, dictionary);
+}
+
+
+Foam::nusseltModel::nusseltModel(const word& type, const dictionary& dict)
+:
+    coeffs_(dict.subOrEmptyDict(type + "Coeffs"))
+{}
+
+
+Foam::autoPtr<Foam::nusseltModel> Foam::nusseltModel::New
+(
+    const dictionary& dict,
+    const fileName& dictFile
+)
+{
+    const word modelType(dict.get<word>("nusseltModel"));
+
+    Info<< "Selecting Nusselt correlation " << modelType << endl;
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown nusseltModel " << modelType << " in " << dictFile
+            << nl << nl << "Valid choices:" << nl
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+
+    return cstrIter()(dict);
+}

@@ -1,0 +1,75 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::nusseltModel
+
+Description
+    Particle Nusselt number Nu = h d_p / k_f of one particle in its fluid,
+    from which the heat it exchanges, Q = h pi d_p^2 (T_f - T_p), follows.
+    Run-time selected in constant/heatTransferProperties:
+
+        nusseltModel    Gunn;       // RanzMarshall | Gunn
+
+    Re_p = eps_f rho_f d_p |u_f - v_p| / mu_f (the slip velocity times the
+    void fraction: superficial), Pr = mu_f Cp_f / k_f.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef nusseltModel_H
+#define nusseltModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+class nusseltModel
+{
+public:
+
+    //- What the correlations need to know about a particle and its fluid
+    struct flowState
+    {
+        scalar voidFraction;    // eps_f in the particle's cell [-]
+        scalar Re;              // Re_p [-]
+        scalar Pr;              // Pr of the fluid [-]
+    };
+
+protected:
+
+    const dictionary coeffs_;
+
+public:
+
+    TypeName("nusseltModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        nusseltModel,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+    nusseltModel(const word& type, const dictionary& dict);
+
+    nusseltModel(const nusseltModel&) = delete;
+    void operator=(const nusseltModel&) = delete;
+
+    //- Select from "nusseltModel" in dict (read from dictFile, for messages)
+    static autoPtr<nusseltModel> New
+    (
+        const dictionary& dict,
+        const fileName& dictFile
+    );
+
+    virtual ~nusseltModel() = default;
+
+    virtual scalar Nu(const flowState& state) const = 0;
+};
+
+} // End namespace Foam
+
+#endif

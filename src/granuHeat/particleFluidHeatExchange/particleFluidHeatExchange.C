@@ -1,0 +1,221 @@
+#include "particleFluidHeatExchange.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "mathematicalConstants.H"
+
+bool Foam::particleFluidHeatExchange::enabled(const fvMesh& mesh)
+{
+    const IOdictionary coupling
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    return coupling.getOrDefault<Switch>("heatTransfer", false);
+}
+
+
+template<class Type>
+Type Foam::particleFluidHeatExchange::positive(const word& key) const
+{
+    const Type value(properties_.get<Type>(key));
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(properties_)
+            << key << ' ' << value << " in " << propertiesFile_
+            << " must be positive" << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::particleFluidHeatExchange::particleFluidHeatExchange
+(
+    const fvMesh& mesh,
+    const particleFluidCoupling& coupling
+)
+:
+    mesh_(mesh),
+    coupling_(coupling),
+    properties_
+    (
+        IOobject
+        (
+            "heatTransferProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    propertiesFile_(properties_.objectPath()),
+    fluidHeatCapacity_(positive<scalar>("fluidHeatCapacity")),
+    fluidConductivity_(positive<scalar>("fluidConductivity")),
+    effectiveConductivity_
+    (
+        properties_.getOrDefault<scalar>
+        (
+            "effectiveConductivity", fluidConductivity_
+        )
+    ),
+    referenceTemperature_
+    (
+        properties_.getOrDefault<scalar>("referenceTemperature", 293.15)
+    ),
+    nusselt_(nusseltModel::New(properties_, propertiesFile_)),
+    dem_(),
+    cellConductance_
+    (
+        IOobject("particleHeatConductance", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("zero", inv(dimTime), Zero)
+    ),
+    cellConductanceTemperature_
+    (
+        IOobject
+        (
+            "particleHeatConductanceTemperature", mesh.time().timeName(), mesh
+        ),
+        mesh,
+        dimensionedScalar("zero", dimTemperature/dimTime, Zero)
+    )
+{
+    if (effectiveConductivity_ < 0)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "effectiveConductivity " << effectiveConductivity_ << " in "
+            << propertiesFile_ << " must not be negative"
+            << exit(FatalIOError);
+    }
+    if (referenceTemperature_ < 0)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "referenceTemperature " << referenceTemperature_ << " K in "
+            << propertiesFile_ << " must not be negative (absolute)"
+            << exit(FatalIOError);
+    }
+
+    const IOdictionary couplingDict
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    dem_ = demHeatExchange::New(coupling.dem(), couplingDict);
+
+    Info<< "Heat transfer: Nusselt correlation " << nusselt_->type()
+        << ", Cp_f " << fluidHeatCapacity_ << " J/(kg K), k_f "
+        << fluidConductivity_ << " W/(m K), k_f,eff "
+        << effectiveConductivity_ << " W/(m K)" << nl << endl;
+}
+
+
+Foam::scalar Foam::particleFluidHeatExchange::volumetricHeatCapacity() const
+{
+    return coupling_.rho().value()*fluidHeatCapacity_;
+}
+
+
+Foam::dimensionedScalar
+Foam::particleFluidHeatExchange::thermalDiffusivity() const
+{
+    return dimensionedScalar
+    (
+        "thermalDiffusivity",
+        dimViscosity,
+        effectiveConductivity_/volumetricHeatCapacity()
+    );
+}
+
+
+void Foam::particleFluidHeatExchange::update
+(
+    const volScalarField& nu,
+    const surfaceScalarField& voidFractionPhi
+)
+{
+    const demParticles& particles = coupling_.particles();
+    dem_->receive(particles, particleTemperature_, particleHeatCapacity_);
+
+    const volScalarField& voidFraction = coupling_.voidFraction();
+    // The velocity the drag sees: flux velocity of the fluid phase
+    const volVectorField fluxVelocity
+    (
+        fvc::reconstruct(voidFractionPhi)/voidFraction
+    );
+
+    const scalar rho = coupling_.rho().value();
+    const scalar dt = mesh_.time().deltaTValue();
+
+    conductance_.setSize(particles.size());
+    conductance_ = 0;
+    heatFlow_.setSize(particles.size());
+    heatFlow_ = 0;
+    cellConductance_ = dimensionedScalar(cellConductance_.dimensions(), Zero);
+    cellConductanceTemperature_ =
+        dimensionedScalar(cellConductanceTemperature_.dimensions(), Zero);
+
+    nusseltModel::flowState state;
+
+    forAll(particles.tag, i)
+    {
+        const label celli = particles.cell[i];
+        if (celli < 0) continue;
+
+        const scalar d = 2*particles.radius[i];
+        const scalar mu = rho*nu[celli];
+        const scalar slip = mag(fluxVelocity[celli] - particles.velocity[i]);
+
+        state.voidFraction = voidFraction[celli];
+        state.Re = voidFraction[celli]*rho*d*slip/mu;
+        state.Pr = mu*fluidHeatCapacity_/fluidConductivity_;
+
+        const scalar h = nusselt_->Nu(state)*fluidConductivity_/d;
+        const scalar hA = h*constant::mathematical::pi*sqr(d);
+        const scalar mCp = particleHeatCapacity_[i];
+
+        // Exact lumped relaxation over dt at fixed air temperature
+        const scalar G = mCp/dt*(1 - std::exp(-hA*dt/mCp));
+
+        conductance_[i] = G;
+        cellConductance_[celli] += G;
+        cellConductanceTemperature_[celli] += G*particleTemperature_[i];
+    }
+
+    const scalarField rhoCpV(volumetricHeatCapacity()*mesh_.V());
+    cellConductance_.field() /= rhoCpV;
+    cellConductanceTemperature_.field() /= rhoCpV;
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::particleFluidHeatExchange::fluidSource(volScalarField& T) const
+{
+    return cellConductanceTemperature_ - fvm::Sp(cellConductance_, T);
+}
+
+
+void Foam::particleFluidHeatExchange::sendHeatFlows(const volScalarField& T)
+{
+    const demParticles& particles = coupling_.particles();
+    forAll(particles.tag, i)
+    {
+        const label celli = particles.cell[i];
+        heatFlow_[i] =
+            celli < 0 ? 0 : conductance_[i]*(T[celli] - particleTemperature_[i]);
+    }
+    dem_->send(particles, heatFlow_);
+}
