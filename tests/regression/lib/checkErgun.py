@@ -15,16 +15,19 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from granuChecks import (Comparison, ergun_gradient, read_dump,
-                         read_internal_scalar, read_velocity_programme,
-                         sphere_volume_between)
+from granuChecks import (Comparison, ergun_gradient, read_case_parameters,
+                         read_dump, read_internal_scalar,
+                         read_velocity_programme, sphere_volume_between)
 
 RHO_F, NU_F, G = 1.184, 6.97e-5, 9.81       # ../shared/bed air, gravity
-NX, NY, NZ, H, AREA = 5, 5, 25, 0.2, 0.04 * 0.04
-DISTRIBUTOR = 0.016
+H, DISTRIBUTOR = 0.2, 0.016                 # ../shared/bed geometry
 TOLERANCE = 0.05
 
 run = sys.argv[1]
+par = read_case_parameters(os.path.join(run, "caseParameters"))
+AREA = par["width"]**2
+N_LAYER = int(par["nCellsWide"])**2
+NZ = int(par["nCellsHigh"])
 check = Comparison("ErgunTest")
 dz = H / NZ
 z_cell = (np.arange(NZ) + 0.5) * dz
@@ -45,7 +48,7 @@ for t0, t1, U in read_velocity_programme(os.path.join(run, "caseParameters")):
         z_lo, z_hi = z_cell[k_lo], z_cell[k_hi]
         solid = sphere_volume_between(zp, R, z_lo, z_hi).sum()
         porosities.append(1 - solid / (AREA * (z_hi - z_lo)))
-        p = read_internal_scalar(os.path.join(tdir, "p")).reshape(NZ, NX * NY).mean(axis=1)
+        p = read_internal_scalar(os.path.join(tdir, "p")).reshape(NZ, N_LAYER).mean(axis=1)
         gradients.append(RHO_F * (p[k_lo] - p[k_hi]) / (z_hi - z_lo) - RHO_F * G)
     eps = np.mean(porosities)
     # Median over the samples: particles creeping across void-fraction

@@ -16,11 +16,11 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from granuChecks import (Comparison, read_coupling_log, read_dump,
-                         read_velocity_programme, wen_yu_umf)
+from granuChecks import (Comparison, read_case_parameters, read_coupling_log,
+                         read_dump, read_velocity_programme, wen_yu_umf)
 
 RHO_F, NU_F, G = 1.184, 6.97e-5, 9.81     # ../shared/bed air, gravity
-RHO_P, HEIGHT, AREA = 385.0, 0.2, 0.04 * 0.04
+RHO_P, HEIGHT = 385.0, 0.2
 PLATEAU_TOLERANCE = 0.03
 UMF_TOLERANCE = 0.15
 
@@ -37,10 +37,10 @@ def plateau_means(run):
 
 def bed_weight_over_area(run, n_particles):
     """Buoyant bed weight over the column cross-section [Pa] from the particle sizes."""
-    times = sorted(f for f in os.listdir(os.path.join(run, "DEM", "post")) if f.startswith("dump."))
-    R = read_dump(os.path.join(run, "DEM", "post", times[-1]))["radius"]
+    area = read_case_parameters(os.path.join(run, "caseParameters"))["width"]**2
+    R = read_dump(os.path.join(run, "DEM", "post", "dump.settled"))["radius"]
     assert len(R) == n_particles, "dump and log disagree on the particle count"
-    return (4 / 3 * math.pi * R**3).sum() * (RHO_P - RHO_F) * G / AREA, 2 * R.mean()
+    return (4 / 3 * math.pi * R**3).sum() * (RHO_P - RHO_F) * G / area, 2 * R.mean()
 
 
 if __name__ == "__main__":

@@ -56,6 +56,11 @@ void Foam::voidFractionModels::divided::particleVolume
     const boundBox& bounds = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
 
+    const labelList& owner = mesh_.faceOwner();
+    const vectorField& faceAreas = mesh_.faceAreas();
+    const vectorField& faceCentres = mesh_.faceCentres();
+    DynamicList<label> crossedFaces(6);
+
     labelList nFound(particles.size(), 0);
     forAll(particles.tag, i)
     {
@@ -66,17 +71,48 @@ void Foam::voidFractionModels::divided::particleVolume
             continue;
         }
         const scalar pointVolume = share*particles.volume(i);
-        // Most sample points share the centre's cell: start there
-        label seed = particles.cell[i];
+        const label centreCell = particles.cell[i];
+
+        // Faces of the centre's cell that the sphere crosses: a sample
+        // point on the inner side of all of them is in the centre's cell
+        // (convex cells with planar faces, as the plane-based search).
+        crossedFaces.clear();
+        if (centreCell >= 0)
+        {
+            for (const label facei : mesh_.cells()[centreCell])
+            {
+                const vector n =
+                    (owner[facei] == centreCell ? 1 : -1)
+                   *faceAreas[facei]/mag(faceAreas[facei]);
+                if (((faceCentres[facei] - centre) & n) < R)
+                {
+                    crossedFaces.append(facei);
+                }
+            }
+        }
+
+        label seed = centreCell;
         for (const vector& offset : offsets_)
         {
+            const point x = centre + R*offset;
+            bool inCentreCell = centreCell >= 0;
+            for (const label facei : crossedFaces)
+            {
+                const scalar outward =
+                    (x - faceCentres[facei]) & faceAreas[facei];
+                if ((owner[facei] == centreCell ? outward : -outward) > 0)
+                {
+                    inCentreCell = false;
+                    break;
+                }
+            }
             const label celli =
-                findParticleCell(search_, centre + R*offset, seed);
+                inCentreCell ? centreCell : findParticleCell(search_, x, seed);
             if (celli >= 0)
             {
                 volume[celli] += pointVolume;
                 ++nFound[i];
-                if (particles.cell[i] < 0)
+                if (centreCell < 0)
                 {
                     seed = celli;
                 }

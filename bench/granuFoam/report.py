@@ -1,0 +1,121 @@
+"""Print the granuFoam benchmark: wall-time split per coupling phase, the
+DPMFoam comparison, and (if run) the accuracy-against-cost table and chart.
+
+usage: report.py <bench-run-dir>
+"""
+import glob
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "tests", "regression", "lib"))
+from granuChecks import read_case_parameters, read_coupling_log, read_dump
+
+RHO_F, G, RHO_P, HEIGHT = 1.184, 9.81, 385.0, 0.2
+PHASES = ["wallDEM", "wallExchange", "wallLocateVoidFraction", "wallForces", "wallFluid"]
+
+
+def bed_weight_over_area(case):
+    area = read_case_parameters(os.path.join(case, "caseParameters"))["width"]**2
+    R = read_dump(os.path.join(case, "DEM", "post", "dump.settled"))["radius"]
+    return (4 / 3 * math.pi * R**3).sum() * (RHO_P - RHO_F) * G / area, len(R)
+
+
+def mean_last(t, values, fraction=0.5):
+    keep = t >= t[-1] - fraction * (t[-1] - t[0])
+    return values[keep].mean()
+
+
+def granu_figures(case):
+    log = read_coupling_log(case)
+    t = log["time"]
+    dp = mean_last(t, log["pressureDrop"] - RHO_F * G * HEIGHT)
+    phases = {p: log[p].sum() for p in PHASES}
+    return t, dp, phases
+
+
+def clock_time(logfile):
+    times = re.findall(r"ClockTime = ([0-9.e+]+) s", open(logfile).read())
+    return float(times[-1])
+
+
+def dpm_pressure_drop(case):
+    def series(name):
+        path = glob.glob(os.path.join(case, "postProcessing", name, "*", "surfaceFieldValue.dat"))[0]
+        data = np.loadtxt(path, comments="#")
+        return data[:, 0], data[:, 1]
+    t, p_in = series("pressureInlet")
+    _, p_out = series("pressureOutlet")
+    return mean_last(t, RHO_F * (p_in - p_out) - RHO_F * G * HEIGHT)
+
+
+def main(run):
+    granu = os.path.join(run, "granuFoam")
+    weight, n = bed_weight_over_area(granu)
+    t, dp, phases = granu_figures(granu)
+    total = sum(phases.values())
+    steps = len(t)
+    print(f"granuFoam benchmark: {n} particles, {steps} coupling steps "
+          f"({t[0]:.4g}-{t[-1]:.4g} s), 1 core")
+    for p in PHASES:
+        print(f"  {p[4:]:<22s} {phases[p]:9.2f} s  {100 * phases[p] / total:5.1f} %"
+              f"  {1e3 * phases[p] / steps:8.3f} ms/step")
+    non_dem = 1 - phases["wallDEM"] / total
+    print(f"  not DEM: {100 * non_dem:.1f} % of the coupled time (target <= 30 %)"
+          f" {'MET' if non_dem <= 0.30 else 'NOT MET'}")
+    granu_wall = clock_time(os.path.join(granu, "log.granuFoam"))
+    print(f"  whole run (incl. pouring and settling the bed in LIGGGHTS): {granu_wall:.1f} s")
+
+    dpm = os.path.join(run, "DPMFoam")
+    if os.path.exists(os.path.join(dpm, "log.DPMFoam")):
+        dpm_wall = clock_time(os.path.join(dpm, "log.DPMFoam"))
+        dpm_dp = dpm_pressure_drop(dpm)
+        print(f"DPMFoam, same particles, mesh, drag law (ErgunWenYu = Gidaspow), "
+              f"simulated time, from the settled bed:")
+        print(f"  wall time: granuFoam coupled phase {total:.1f} s, DPMFoam {dpm_wall:.1f} s, "
+              f"ratio DPMFoam/granuFoam {dpm_wall / total:.2f}")
+        print(f"  pressure drop (mean of the last half) vs bed weight/area {weight:.2f} Pa: "
+              f"granuFoam {dp:.2f} Pa ({100 * (dp / weight - 1):+.1f} %), "
+              f"DPMFoam {dpm_dp:.2f} Pa ({100 * (dpm_dp / weight - 1):+.1f} %)")
+
+    sweep = sorted(glob.glob(os.path.join(run, "accuracy", "*")))
+    if sweep:
+        print("accuracy against cost (tutorial bed, 2000 particles, 0.6 m/s):")
+        print(f"  {'case':<24s} {'coupling [s]':>12s} {'cell [mm]':>9s} {'wall [s]':>9s} {'dp error':>9s}")
+        points = []
+        for case in sweep:
+            par = read_case_parameters(os.path.join(case, "caseParameters"))
+            w, _ = bed_weight_over_area(case)
+            tt, dd, ph = granu_figures(case)
+            cost, err = sum(ph.values()), abs(dd / w - 1)
+            cell = 1e3 * par["width"] / par["nCellsWide"]
+            points.append((os.path.basename(case), par["couplingInterval"], cell, cost, err))
+            print(f"  {points[-1][0]:<24s} {par['couplingInterval']:12.2g} {cell:9.2f} {cost:9.1f} {100 * err:8.2f} %")
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+            fig, ax = plt.subplots(figsize=(6, 4))
+            for cell in sorted({p[2] for p in points}):
+                sel = [p for p in points if p[2] == cell]
+                ax.plot([p[3] for p in sel], [100 * p[4] for p in sel], "o-",
+                        label=f"cells {cell:.1f} mm")
+                for p in sel:
+                    ax.annotate(f"{p[1]:.0e} s", (p[3], 100 * p[4]), fontsize=7)
+            ax.set_xlabel("wall time of the coupled phase [s]")
+            ax.set_ylabel("|pressure drop - bed weight/area| [%]")
+            ax.set_title("granuFoam: accuracy against cost")
+            ax.legend()
+            chart = os.path.join(run, "accuracyCost.png")
+            fig.savefig(chart, dpi=120, bbox_inches="tight")
+            print(f"  chart: {chart}")
+        except ImportError:
+            print("  (no matplotlib: chart skipped)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
