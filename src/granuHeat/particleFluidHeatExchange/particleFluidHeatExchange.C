@@ -22,6 +22,28 @@ bool Foam::particleFluidHeatExchange::enabled(const fvMesh& mesh)
 }
 
 
+Foam::IOobject
+Foam::particleFluidHeatExchange::propertiesHeader(const fvMesh& mesh)
+{
+    IOobject header
+    (
+        "heatTransferProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+    if (!header.typeHeaderOk<IOdictionary>(true))
+    {
+        FatalErrorInFunction
+            << "heatTransfer on in constant/couplingProperties needs the "
+            << "thermal settings in " << header.objectPath() << ": not found"
+            << exit(FatalError);
+    }
+    return header;
+}
+
+
 template<class Type>
 Type Foam::particleFluidHeatExchange::positive(const word& key) const
 {
@@ -44,17 +66,7 @@ Foam::particleFluidHeatExchange::particleFluidHeatExchange
 :
     mesh_(mesh),
     coupling_(coupling),
-    properties_
-    (
-        IOobject
-        (
-            "heatTransferProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
+    properties_(propertiesHeader(mesh)),
     propertiesFile_(properties_.objectPath()),
     fluidHeatCapacity_(positive<scalar>("fluidHeatCapacity")),
     fluidConductivity_(positive<scalar>("fluidConductivity")),

@@ -92,6 +92,10 @@ class particleFluidHeatExchange
     volScalarField::Internal cellConductance_;
     volScalarField::Internal cellConductanceTemperature_;
 
+    //- constant/heatTransferProperties, refused when missing
+    static IOobject propertiesHeader(const fvMesh& mesh);
+
+    //- Entry key of properties_, refused unless positive
     template<class Type>
     Type positive(const word& key) const;
 
