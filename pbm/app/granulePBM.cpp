@@ -1,1 +1,53 @@
-int main() { return 0; }
+// granulePBM: runs the compartmental population balance of a case directory.
+//
+//   granulePBM [-case DIR]
+//
+// Reads constant/populationBalanceProperties, constant/recipe,
+// constant/mechanisticSchedule (when a mechanism needs it) and
+// system/controlDict; writes postProcessing/<outputName>/0/. Exit status 0 on
+// success, 1 on bad input or a failed integration (nothing is written then),
+// 2 on bad usage.
+#include <chrono>
+#include <cstring>
+#include <iostream>
+
+#include "case/CaseDefinition.hpp"
+#include "case/CaseRunner.hpp"
+#include "case/Dictionary.hpp"
+#include "case/ResultWriter.hpp"
+
+int main(int argc, char** argv)
+{
+    std::string directory = ".";
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "-case") == 0 && i + 1 < argc) {
+            directory = argv[++i];
+        } else if (std::strcmp(argv[i], "-help") == 0 || std::strcmp(argv[i], "--help") == 0) {
+            std::cout << "usage: granulePBM [-case DIR]\n";
+            return 0;
+        } else {
+            std::cerr << "granulePBM: unknown argument '" << argv[i] << "'\nusage: granulePBM [-case DIR]\n";
+            return 2;
+        }
+    }
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        const pbm::CaseDefinition c = pbm::readCase(directory);
+        if (!c.scheduleDescription.empty()) std::cout << "schedule: " << c.scheduleDescription << '\n';
+        const pbm::CaseResults results = pbm::runCase(c, std::cout);
+        const std::string folder = pbm::writeResults(c, results);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto& last = results.rows.back();
+        std::cout << "steps " << results.steps.steps << " (rejected " << results.steps.rejected << ", rate evaluations "
+                  << results.steps.evaluations << "), schedule updates " << results.scheduleUpdates << '\n'
+                  << "final: sprayed " << last.sprayed << " g, GMD " << last.overall.gmd << " um, GSD "
+                  << last.overall.gsd << ", d50 " << last.overall.d50 << " um\n"
+                  << "results in " << folder << "\nwall time " << wall << " s\n";
+        return 0;
+    } catch (const pbm::InputError& e) {
+        std::cerr << "granulePBM: input error: " << e.what() << '\n';
+    } catch (const std::exception& e) {
+        std::cerr << "granulePBM: error: " << e.what() << '\n';
+    }
+    return 1;
+}

@@ -269,6 +269,13 @@ std::vector<double> Dictionary::scalarList(const std::string& key) const
     return out;
 }
 
+std::vector<Item> Dictionary::items(const std::string& key) const
+{
+    const Entry& e = entry(key);
+    if (e.dict || e.value.size() != 1 || !e.value[0].isList) fail(key, "expected a list ( ... )");
+    return e.value[0].list;
+}
+
 std::vector<std::string> Dictionary::wordList(const std::string& key) const
 {
     const Entry& e = entry(key);

@@ -61,6 +61,10 @@ public:
     // A rows x cols matrix: a list of rows, or "uniform v".
     Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const;
 
+    // The items of a list value ( item item ... ).
+    std::vector<Item> items(const std::string& key) const;
+    double itemScalar(const Item& item, const std::string& key) const { return toScalar(item, key); }
+
     // Throws for a key not in `allowed` (typos must not pass silently).
     void allowOnly(const std::vector<std::string>& allowed) const;
     // Throws for each key of `required` that is missing.

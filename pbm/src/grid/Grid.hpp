@@ -17,7 +17,7 @@ public:
     const Axis& axis(Coordinate c) const { return axes_[c]; }
     int binCount() const { return binCount_; }
     int index(int i, int j, int k) const { return (i * axes_[Liquid].size() + j) * axes_[Gas].size() + k; }
-    std::array<int, 3> indices(int bin) const;
+    std::array<int, 3> indices(int bin) const { return ijk_[bin]; }
 
     // Coordinates of each bin's pivot.
     double solid(int bin) const { return s_[bin]; }
@@ -27,12 +27,13 @@ public:
     double volume(int bin) const { return s_[bin] + l_[bin] + g_[bin]; }
     // Volume-equivalent diameter d = (6V/pi)^(1/3).
     double diameter(int bin) const { return d_[bin]; }
-    int solidClass(int bin) const { return indices(bin)[Solid]; }
+    int solidClass(int bin) const { return ijk_[bin][Solid]; }
 
 private:
     std::array<Axis, 3> axes_;
     int binCount_;
     std::vector<double> s_, l_, g_, d_;
+    std::vector<std::array<int, 3>> ijk_;
 };
 
 double volumeEquivalentDiameter(double volume);

@@ -42,7 +42,8 @@ EmbeddedRungeKutta::EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKutt
     if (!(settings_.relTol > 0.0)) throw std::invalid_argument(tableau_.name + ": relTol must be positive");
 }
 
-StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const
+StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                                       double firstStep) const
 {
     const int stages = static_cast<int>(tableau_.b.size());
     const double absTol = settings_.absTol > 0.0 ? settings_.absTol
@@ -53,8 +54,30 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
 
     rate(state, k[0]);
     ++report.evaluations;
-    double h = std::min({0.01 * emptyingTime(state, k[0]), settings_.maxStep, t1 - t0});
-    if (!(h > 0.0)) h = t1 - t0;
+    // First step (Hairer, Norsett and Wanner, Solving ODEs I, II.4): a trial
+    // Euler step estimates the second derivative, and the step is the one
+    // whose leading error term meets the tolerance.
+    auto scaledNorm = [&](const Eigen::VectorXd& v) {
+        return std::sqrt((v.array() / (absTol + settings_.relTol * state.values().array().abs())).square().mean());
+    };
+    const double d0 = scaledNorm(state.values()), d1 = scaledNorm(k[0].values());
+    double h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 * (t1 - t0) : 0.01 * d0 / d1;
+    h = std::min(h, t1 - t0);
+    trial.values() = state.values() + h * k[0].values();
+    if (firstStep > 0.0) {
+        h = firstStep;
+    } else try {
+        rate(trial, k[1]);
+        ++report.evaluations;
+        const double d2 = scaledNorm(k[1].values() - k[0].values()) / h;
+        const double order = tableau_.embeddedOrder + 1;
+        const double h1 = std::max(d1, d2) <= 1e-15 ? std::max(1e-6 * (t1 - t0), 1e-3 * h)
+                                                     : std::pow(0.01 / std::max(d1, d2), 1.0 / order);
+        h = std::min(100.0 * h, h1);
+    } catch (const UndefinedRate&) {
+        // keep the first guess; step control takes it from there
+    }
+    h = std::min({h, settings_.maxStep, t1 - t0});
     double t = t0;
     while (t < t1) {
         if (t + h >= t1 || t1 - (t + h) < 1e-9 * (t1 - t0)) h = t1 - t;
@@ -89,13 +112,16 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
             if (e != 0.0) error += (h * e) * k[i].values();
         }
         const Eigen::ArrayXd scale = absTol + settings_.relTol * state.values().cwiseAbs().cwiseMax(next.cwiseAbs()).array();
-        const double norm = (error.array().abs() / scale).maxCoeff();
+        const double norm = std::sqrt((error.array() / scale).square().mean());
         if (!std::isfinite(norm)) {
             trial.values() = next;
             checkState(trial, t + h, tableau_.name); // names the entry
         }
         trial.values() = next;
-        const bool negative = (trial.allNumbers().array() < -absTol).any();
+        // Only a step that pushes a density below -absTol (further than it
+        // already was) is refused.
+        const bool negative =
+            ((trial.allNumbers().array() < -absTol) && (trial.allNumbers().array() < state.allNumbers().array())).any();
         if (norm > 1.0 || negative) {
             ++report.rejected;
             h *= negative ? 0.5 : std::max(0.2, 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)));
@@ -114,7 +140,9 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
             ++report.evaluations;
         }
         const double grow = norm > 0.0 ? 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)) : 5.0;
-        h = std::min(h * std::min(5.0, std::max(0.2, grow)), settings_.maxStep);
+        const double proposed = std::min(h * std::min(5.0, std::max(0.2, grow)), settings_.maxStep);
+        if (!atEnd || proposed > h) report.nextStep = proposed; // a step cut short at t1 is no guide
+        h = proposed;
     }
     return report;
 }

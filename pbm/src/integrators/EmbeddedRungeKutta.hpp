@@ -2,16 +2,18 @@
 // Explicit embedded Runge-Kutta pairs with adaptive steps.
 //
 // Step control: the local error estimate e = h sum (b_i - bhat_i) k_i is
-// measured in the max norm scaled by absTol + relTol max(|y|, |y_new|) per
-// entry; a step is accepted when that norm is <= 1 and the new state has no
+// measured in the root-mean-square norm scaled by absTol + relTol
+// max(|y|, |y_new|) per entry (as in Hairer's DOPRI5); a step is accepted when that norm is <= 1 and the new state has no
 // negative density, and the next step is h * clamp(0.9 norm^(-1/(q+1)),
 // 0.2, 5) with q the order of the embedded estimate. A step that would make a
 // density more negative than -absTol is rejected and halved. (A bin that is
 // empty at the start of a step can come out of a high-order step at -1e-20:
 // that is the method's truncation error, below the tolerance asked for, and
 // it is kept as computed rather than clipped.) A trial stage on which a
-// mechanism's rate is undefined (UndefinedRate) also rejects and halves. The first step is a hundredth of
-// the emptying time of the fastest bin. Falling below minStep is an error.
+// mechanism's rate is undefined (UndefinedRate) also rejects and halves.
+// The first step is the caller's (firstStep, typically the nextStep of the
+// previous call) or else follows Hairer, Norsett and Wanner (Solving ODEs I,
+// section II.4). Falling below minStep is an error.
 #include <vector>
 
 #include "integrators/Integrator.hpp"
@@ -42,7 +44,8 @@ class EmbeddedRungeKutta : public Integrator {
 public:
     EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKuttaSettings settings = {});
     std::string name() const override { return tableau_.name; }
-    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const override;
+    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                       double firstStep = 0.0) const override;
 
 private:
     ButcherTableau tableau_;

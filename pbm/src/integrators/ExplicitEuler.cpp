@@ -10,7 +10,8 @@ ExplicitEuler::ExplicitEuler(ExplicitEulerSettings settings) : settings_(setting
     if (!(settings_.cflFraction > 0.0)) throw std::invalid_argument("explicit Euler: cflFraction must be positive");
 }
 
-StepReport ExplicitEuler::advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const
+StepReport ExplicitEuler::advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                                  double /*firstStep: the step rule decides*/) const
 {
     StepReport report;
     PopulationState dydt(state.binCount(), state.compartmentCount());

@@ -19,7 +19,8 @@ class ExplicitEuler : public Integrator {
 public:
     explicit ExplicitEuler(ExplicitEulerSettings settings = {});
     std::string name() const override { return "explicitEuler"; }
-    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const override;
+    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                       double firstStep = 0.0) const override;
 
 private:
     ExplicitEulerSettings settings_;

@@ -11,6 +11,7 @@ void StepReport::merge(const StepReport& o)
     steps += o.steps; rejected += o.rejected; evaluations += o.evaluations;
     smallestStep = std::min(smallestStep, o.smallestStep);
     largestStep = std::max(largestStep, o.largestStep);
+    if (o.nextStep > 0.0) nextStep = o.nextStep;
 }
 
 double emptyingTime(const PopulationState& state, const PopulationState& rate)

@@ -18,6 +18,7 @@ struct StepReport {
     long evaluations = 0;  // calls of the rate function
     double smallestStep = std::numeric_limits<double>::infinity();
     double largestStep = 0.0;
+    double nextStep = 0.0; // the step an adaptive method would take next (0: none)
     void merge(const StepReport& o);
 };
 
@@ -33,7 +34,9 @@ public:
     virtual ~Integrator() = default;
     virtual std::string name() const = 0;
     // Advances state from t0 to t1 (exactly) and reports the steps it took.
-    virtual StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate) const = 0;
+    // firstStep > 0 is a first step to try (adaptive methods).
+    virtual StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                               double firstStep = 0.0) const = 0;
 };
 
 // The explicit step at which the fastest-emptying bin would lose all its

@@ -1,0 +1,98 @@
+#pragma once
+// Everything a population balance case says, read from an OpenFOAM-style case
+// directory:
+//   constant/populationBalanceProperties  grid, phases, compartments, initial
+//                                          state, mechanisms and parameters
+//   constant/recipe                        the batch recipe
+//   constant/mechanisticSchedule           CFD-DEM summaries and the air flow rule
+//                                          (only when a mechanism needs them)
+//   system/controlDict                     integrator and output
+// readCase() validates all of it before anything runs; errors are InputError,
+// naming the file and the key.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "case/Schedule.hpp"
+#include "grid/Grid.hpp"
+#include "mechanisms/liquid_addition/LiquidAddition.hpp"
+#include "physics/Material.hpp"
+
+namespace pbm {
+
+struct Recipe {
+    double sprayRate = 0;           // g/min of binder solution
+    double totalSolution = 0;       // g
+    double atomisationPressure = 0; // bar
+    double disintegrant = 0;        // % w/w
+    double inletTemperature = 0;    // K
+};
+
+struct AggregationSettings {
+    std::string kernel;            // constant, sum, product, mechanistic
+    double beta = 0;               // constant/sum/product coefficient
+    double beta0 = 0;              // mechanistic
+    double minLiquidContent = 0;   // LC_min, mass basis
+};
+
+struct BreakageSettings {
+    std::string selection; // volume, mechanistic
+    double rate = 0;       // S1 of S = S1 V (volume)
+    double beta1 = 0;      // mechanistic
+};
+
+struct ConsolidationSettings {
+    double rate = 0, minPorosity = 0;
+};
+
+struct CorrectionSettings {
+    bool fromEquation = true; // eq 6.33; otherwise a constant
+    double value = 1.0;
+};
+
+struct InitialBin {
+    int compartment, i, j, k;
+    double number;
+};
+
+struct IntegratorSettings {
+    std::string method = "dormandPrince54";
+    double relTol = 1e-4, cflFraction = 0.1, minStep = 1e-9;
+    double splitStep = 0; // s; > 0: Strang splitting of events and transport
+    double absTol = 0;    // granules per bin; 0: relTol * 1e-6 * the largest initial bin
+};
+
+struct CaseDefinition {
+    std::string directory;
+    std::vector<std::string> compartments;
+    std::vector<SprayTarget> spray;
+    std::optional<Grid> grid;
+    Material material;
+    std::vector<InitialBin> initial;
+    std::optional<AggregationSettings> aggregation;
+    std::optional<BreakageSettings> breakage;
+    std::optional<SprayDistribution> liquidAddition;
+    std::optional<ConsolidationSettings> consolidation;
+    bool transfer = false;
+    CorrectionSettings correction;
+    Recipe recipe;
+    std::optional<Schedule> schedule;
+    std::string scheduleDescription;
+    IntegratorSettings integrator;
+    double writeInterval = 50; // g of solution between output rows
+    std::string outputName = "populationBalance";
+
+    bool needsSchedule() const;
+};
+
+CaseDefinition readCase(const std::string& directory);
+
+// File names relative to the case, as errors quote them.
+namespace caseFiles {
+inline const char* properties = "constant/populationBalanceProperties";
+inline const char* recipe = "constant/recipe";
+inline const char* schedule = "constant/mechanisticSchedule";
+inline const char* control = "system/controlDict";
+} // namespace caseFiles
+
+} // namespace pbm

@@ -1,0 +1,51 @@
+#pragma once
+// Runs a case: builds the mechanisms the case switches on from the schedule
+// in force, integrates from one schedule update (or output time) to the next,
+// and records the statistics at every output interval of solution sprayed.
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+#include "case/CaseDefinition.hpp"
+#include "integrators/Integrator.hpp"
+#include "mechanisms/Mechanism.hpp"
+#include "outputs/SizeStatistics.hpp"
+#include "state/PopulationState.hpp"
+
+namespace pbm {
+
+struct OutputRow {
+    double time = 0, sprayed = 0, airFlow = 0;
+    std::vector<SizeStatistics> compartments;
+    SizeStatistics overall;
+    std::vector<Totals> offGrid; // per compartment: granules that left the grid
+};
+
+struct CaseResults {
+    std::vector<OutputRow> rows;
+    PopulationState finalState{0, 0};
+    StepReport steps;
+    int scheduleUpdates = 0;
+};
+
+PopulationState initialState(const CaseDefinition& c);
+// The mechanisms switched on, with the schedule's conditions (may be null when
+// no mechanism needs them) and the state at which they are (re)built:
+// population events (aggregation, breakage) and transport in the internal
+// coordinates and between compartments (liquid addition, consolidation,
+// transfer), the two parts of a split integration.
+struct CaseModel {
+    Model events, transport;
+    void rate(const PopulationState& state, PopulationState& rate) const;
+    std::vector<std::string> mechanismNames() const;
+};
+CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentConditions>* conditions,
+                     const PopulationState& state);
+// absTol: used when the settings do not give one.
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& s, double absTol);
+// Liquid volume rate (m3/s) of the recipe's spray.
+double liquidVolumeRate(const CaseDefinition& c);
+
+CaseResults runCase(const CaseDefinition& c, std::ostream& log);
+
+} // namespace pbm

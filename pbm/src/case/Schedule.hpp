@@ -1,0 +1,59 @@
+#pragma once
+// The mechanistic schedule (pbm.md section 4): CFD-DEM summaries at several
+// air flow rates and inlet temperatures, and the rule that raises the air flow
+// as solution is sprayed. All quantities are intensive (per granule or per
+// pair per unit number fraction), so a DEM run of 40 000 particles can feed a
+// population of 1.9e10 granules; see physics/CollisionScaling.hpp.
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace pbm {
+
+// Exchange quantities of one compartment at one operating point, per solid
+// size class.
+struct CompartmentConditions {
+    Eigen::MatrixXd collisionFrequency;         // omega(i,j), 1/s (intensive)
+    Eigen::VectorXd collisionRate;              // C_P2(i), collisions per granule per second
+    Eigen::VectorXd meanSpeed;                  // m/s
+    std::vector<Eigen::VectorXd> transferRate;  // [to compartment](i), 1/s per granule
+    double sprayResidenceTime = 0;              // tau_spray, s
+    double particleHeatingRate = 0;             // R_Tp, K/s
+};
+
+struct OperatingPoint {
+    std::string name;
+    double airFlow = 0;          // m3/h
+    double inletTemperature = 0; // K
+    std::vector<CompartmentConditions> compartments;
+};
+
+// Air flow as solution is sprayed: initial + increase per 100 g, within
+// [minimum, maximum]; the schedule is re-read every `updateEvery` grams.
+struct FlowRule {
+    double initialFlow = 80, increasePer100g = 10, minFlow = 80, maxFlow = 130, updateEvery = 100;
+    double flowAt(double sprayedGrams) const;
+};
+
+class Schedule {
+public:
+    Schedule(FlowRule rule, std::vector<OperatingPoint> points);
+    const FlowRule& rule() const { return rule_; }
+    const std::vector<OperatingPoint>& points() const { return points_; }
+    // Linear in air flow between the runs at each inlet temperature, then
+    // linear in temperature; clamped to the range of the runs.
+    std::vector<CompartmentConditions> interpolate(double airFlow, double inletTemperature) const;
+
+private:
+    std::vector<CompartmentConditions> atTemperature(double temperature, double airFlow) const;
+    FlowRule rule_;
+    std::vector<OperatingPoint> points_;
+    std::vector<double> temperatures_; // distinct, ascending
+};
+
+// (1 - w) a + w b, entry by entry.
+std::vector<CompartmentConditions> blend(const std::vector<CompartmentConditions>& a,
+                                         const std::vector<CompartmentConditions>& b, double w);
+
+} // namespace pbm
