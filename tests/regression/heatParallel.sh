@@ -1,8 +1,9 @@
 #!/bin/sh
-# group: quick
+# group: full
 # The heated fluidised bed (tutorials/granuFoam/heatedFluidisedBed, base)
 # on 1 and on 2 ranks: same particle count, particle heating and enthalpy
-# in within 1 %, 2-rank energy balance within 1 %.
+# in within 1 %, 2-rank energy balance within 1 %. Full group: 2 to 6 min
+# on a 2-core machine (the 2-rank run shares it with everything else).
 here="$(cd "${0%/*}" && pwd)"
 command -v granuFoam >/dev/null || { echo "heatParallel: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
 command -v mpirun >/dev/null || { echo "heatParallel: mpirun not found"; exit 1; }

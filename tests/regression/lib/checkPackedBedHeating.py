@@ -6,9 +6,8 @@ against the two-temperature plug-flow model of a packed bed (Schumann
     (1 - eps) rho_p Cp_p dT_p/dt                   = h a (T_f - T_p)
 
 a = 6 (1 - eps)/d_p, h = Nu k_f/d_p, Re_p = rho_f U_s d_p/mu_f (spec
-cfd-dem.md section 5, validation.md section 3). Solved here on a fine
-grid: advection at Courant number 1 (an exact shift) and the exchange
-over each step exactly, Strang-split.
+cfd-dem.md section 5, validation.md section 3). Solved here
+analytically (Anzelius' solution in the time since the gas front passed).
 
 Usage: checkPackedBedHeating.py run
 
@@ -32,6 +31,9 @@ def bed(case):
     heat = read_parameters(os.path.join(case, "constant", "heatTransferProperties"))
     transport = read_parameters(os.path.join(case, "constant", "transportProperties"))
     d, s = par["dp"], par["s"]
+    # The mesh (width, bedLength) must match the lattice
+    assert abs(par["width"] - 2 * s) < 1e-9 and abs(par["bedLength"] - par["nLayers"] * s) < 1e-9, \
+        "caseParameters: width must be 2 s and bedLength nLayers s"
     eps = 1 - math.pi / 6 * (d / s)**3
     rho, mu = transport["rho"], transport["rho"] * transport["nu"]
     cpf, kf = heat["fluidHeatCapacity"], heat["fluidConductivity"]
@@ -43,37 +45,23 @@ def bed(case):
     }
 
 
-def outlet_history(b, Nu, times, nCells=400):
-    """Outlet (T_f - T_0)/(T_in - T_0) of the Schumann model at times."""
+def outlet_history(b, Nu, times):
+    """Outlet (T_f - T_0)/(T_in - T_0) of the Schumann model at times.
+
+    In the time since the gas front passed, tau = t - eps z/U_s, the gas
+    storage drops out and Anzelius' solution for a step at the inlet holds:
+    theta_f = 1 - exp(-y) int_0^x exp(-s) I0(2 sqrt(y s)) ds with
+    x = h a z/(rho_f Cp_f U_s) (NTU up to z) and y = h a tau/((1-eps) rho_p Cp_p).
+    """
     eps, L, Us = b["eps"], b["L"], b["Us"]
-    dz = L / nCells
-    dt = dz * eps / Us                      # Courant number 1
     H = Nu * b["kf"] / b["d"] * 6 * (1 - eps) / b["d"]   # h a [W/(m3 K)]
-    Cf, Cp = eps * b["rhoCpf"], (1 - eps) * b["rhoCpp"]
-    decay = math.exp(-H * (1 / Cf + 1 / Cp) * dt / 2)
-
-    Tf = np.zeros(nCells)
-    Tp = np.zeros(nCells)
-
-    def exchange():
-        mean = (Cf * Tf + Cp * Tp) / (Cf + Cp)
-        diff = (Tf - Tp) * decay
-        Tf[:] = mean + Cp / (Cf + Cp) * diff
-        Tp[:] = mean - Cf / (Cf + Cp) * diff
-
-    out = np.empty(len(times))
-    t = 0.0
-    k = 0
-    while k < len(times):
-        exchange()
-        Tf[1:] = Tf[:-1].copy()
-        Tf[0] = 1.0
-        exchange()
-        t += dt
-        while k < len(times) and times[k] <= t + 1e-12:
-            out[k] = Tf[-1]
-            k += 1
-    return out
+    x = H * L / (b["rhoCpf"] * Us)
+    tau = np.asarray(times) - eps * L / Us
+    y = np.maximum(H * tau / ((1 - eps) * b["rhoCpp"]), 0.0)
+    s = np.linspace(0.0, x, 2001)
+    integrand = np.exp(-s[None, :] - y[:, None]) * np.i0(2 * np.sqrt(y[:, None] * s[None, :]))
+    theta = 1 - np.trapz(integrand, s, axis=1)
+    return np.where(tau > 0, theta, 0.0)
 
 
 def fit_nusselt(b, times, measured, lo, hi):
@@ -108,14 +96,15 @@ def main(case):
     t = data["time"]
     theta = (data["T_outlet"] - par["Tp0"]) / (par["airTemperature"] - par["Tp0"])
 
-    reference = outlet_history(b, NuGunn, t, nCells=1600)
+    reference = outlet_history(b, NuGunn, t)
     err = np.max(np.abs(theta - reference))
     ok = report("outlet (T - T0)/(Tin - T0): max |sim - Schumann(Gunn)|",
                 err, 0.0, "0.10", err < 0.10)
     ok &= report("outlet (T - T0)/(Tin - T0) at the end", theta[-1],
                  reference[-1], "0.10", abs(theta[-1] - reference[-1]) < 0.10)
 
-    NuFit = fit_nusselt(b, t, theta, 0.3 * NuGunn, 3 * NuGunn)
+    # every 10th step is plenty for the fit
+    NuFit = fit_nusselt(b, t[::10], theta[::10], 0.3 * NuGunn, 3 * NuGunn)
     ok &= report("bed Nusselt number (fitted to the outlet history)",
                  NuFit, NuGunn, "10 %", abs(NuFit / NuGunn - 1) < 0.10)
 
