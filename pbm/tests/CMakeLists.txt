@@ -21,3 +21,9 @@ pbm_test(test_breakage)
 pbm_test(test_three_dimensional)
 pbm_test(test_invariants)
 pbm_test(test_integrators)
+
+# The driver end to end, including bad input.
+add_executable(test_case_driver test_case_driver.cpp)
+target_link_libraries(test_case_driver PRIVATE pbmTestSupport)
+add_test(NAME pbm.test_case_driver COMMAND test_case_driver $<TARGET_FILE:granulePBM>)
+set_tests_properties(pbm.test_case_driver PROPERTIES LABELS quick TIMEOUT 120)

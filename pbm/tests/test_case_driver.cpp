@@ -1,0 +1,218 @@
+// The case driver end to end: a small valid case runs and writes its results;
+// every kind of bad input fails with a message naming the key and the file,
+// a non-zero exit status and no results written; a run whose integration
+// fails writes nothing either and leaves earlier results in place.
+//
+// Also end to end: liquid on + off grid in the written time series equals the
+// initial liquid plus the solution sprayed, to the 10 significant digits of
+// the CSV (1e-9 relative).
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "support/Check.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\n";
+
+std::map<std::string, std::string> validCase()
+{
+    return {
+        {"constant/populationBalanceProperties", std::string(header) + R"(
+compartments (top bottom);
+sprayCompartments { top 1; }
+grid
+{
+    solid  { type geometric; coef 1.92e-13; base 2.9; bins 4; }
+    liquid { type geometric; coef 7.66e-15; base 5;   bins 4; }
+    gas    { type geometric; coef 1.92e-15; base 4.5; bins 3; }
+}
+material { solidDensity 512; liquidDensity 1000; gasDensity 1.225; }
+initial { bins ( (top 1 1 1 1e9) (bottom 1 1 1 2e9) ); }
+aggregation { kernel mechanistic; beta0 8.5; minLiquidContent 0.08; }
+liquidAddition { distribution surfaceArea; }
+transfer { }
+correction { model equation6.33; }
+)"},
+        {"constant/recipe", std::string(header) + R"(
+sprayRate 8; totalSolution 20; atomisationPressure 1; disintegrant 5; inletTemperature 303;
+)"},
+        {"constant/mechanisticSchedule", std::string(header) + R"(
+description "test schedule";
+flowRule { initialFlow 80; increasePer100g 10; minFlow 80; maxFlow 130; updateEvery 10; }
+points
+{
+    low
+    {
+        airFlow 80; inletTemperature 303;
+        top    { collisionFrequency uniform 2e6; meanSpeed (0.5 0.5 0.4 0.4); transferRate { bottom uniform 1.3; }
+                 sprayResidenceTime 0.35; particleHeatingRate 1; }
+        bottom { collisionFrequency uniform 1e6; meanSpeed uniform 0.3; transferRate { top (0.5 0.5 0.4 0.4); }
+                 sprayResidenceTime 0.05; particleHeatingRate 1; }
+    }
+    high
+    {
+        airFlow 130; inletTemperature 303;
+        top    { collisionFrequency uniform 1e6; meanSpeed uniform 0.7; transferRate { bottom uniform 1.2; }
+                 sprayResidenceTime 0.35; particleHeatingRate 1.3; }
+        bottom { collisionFrequency uniform 1e6; meanSpeed uniform 0.4; transferRate { top uniform 1.0; }
+                 sprayResidenceTime 0.05; particleHeatingRate 1.3; }
+    }
+}
+)"},
+        {"system/controlDict", std::string(header) + R"(
+application granulePBM;
+integrator { method dormandPrince54; relTol 1e-5; splitStep 30; }
+writeInterval 5;
+outputName populationBalance;
+)"}};
+}
+
+void writeCase(const fs::path& dir, const std::map<std::string, std::string>& files)
+{
+    fs::remove_all(dir);
+    for (const auto& [name, text] : files) {
+        fs::create_directories((dir / name).parent_path());
+        std::ofstream(dir / name) << text;
+    }
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::logic_error("test case text lacks '" + from + "'");
+    return text.replace(at, from.size(), to);
+}
+
+struct Run {
+    int status;
+    std::string messages;
+};
+
+Run run(const std::string& exe, const fs::path& dir)
+{
+    const fs::path log = dir / "log.granulePBM";
+    const std::string command = "\"" + exe + "\" -case \"" + dir.string() + "\" > \"" + log.string() + "\" 2>&1";
+    const int status = std::system(command.c_str());
+    std::stringstream text;
+    text << std::ifstream(log).rdbuf();
+    return {status, text.str()};
+}
+
+std::vector<std::vector<double>> readCsv(const fs::path& file, std::vector<std::string>& columns)
+{
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    std::stringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) columns.push_back(c);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::vector<double> row;
+        for (std::string c; std::getline(ss, c, ',');) row.push_back(std::stod(c));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    pbmtest::Checks check;
+    if (argc < 2) { std::printf("usage: test_case_driver path/to/granulePBM\n"); return 2; }
+    const std::string exe = argv[1];
+    const fs::path root = fs::temp_directory_path() / ("pbm_case_driver_" + std::to_string(::getpid()));
+
+    // A valid case.
+    const fs::path good = root / "good";
+    writeCase(good, validCase());
+    const Run ok = run(exe, good);
+    check.isTrue("valid case: exit status 0", ok.status == 0);
+    const fs::path results = good / "postProcessing/populationBalance/0";
+    for (const char* f : {"timeSeries.dat", "timeSeries.csv", "sieve.dat", "sieve.csv", "distribution.dat", "distribution.csv"})
+        check.isTrue(std::string("valid case wrote ") + f, fs::exists(results / f));
+    check.isTrue("valid case left no temporary folder", !fs::exists(good / "postProcessing/populationBalance/.0.partial"));
+    std::vector<std::string> columns;
+    const auto rows = readCsv(results / "timeSeries.csv", columns);
+    check.isTrue("time series has the rows of 0, 5, 10, 15, 20 g", rows.size() == 5);
+    if (rows.size() == 5) {
+        auto col = [&](const std::string& name) {
+            return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+        };
+        double liquid0 = 0, liquid1 = 0;
+        for (const char* c : {"top", "bottom"}) {
+            liquid0 += rows.front()[col(std::string(c) + "_liquidVolume_m3")];
+            liquid1 += rows.back()[col(std::string(c) + "_liquidVolume_m3")] + rows.back()[col(std::string(c) + "_offGridLiquid_m3")];
+        }
+        check.relative("liquid on + off grid = initial + 20 g of solution", liquid1, liquid0 + 20e-3 / 1000.0, 1e-9);
+        check.relative("all_number = top + bottom", rows.back()[col("all_number")],
+                       rows.back()[col("top_number")] + rows.back()[col("bottom_number")], 1e-9);
+    }
+
+    // Bad input: (what, file, text to replace, replacement, words the message must hold)
+    struct Bad {
+        std::string what, file, from, to;
+        std::vector<std::string> mustName;
+    };
+    const std::vector<Bad> bad = {
+        {"unknown key", "constant/recipe", "disintegrant 5;", "disintegrant 5; sprayRat 8;", {"sprayRat", "constant/recipe"}},
+        {"missing key", "constant/recipe", "totalSolution 20;", "", {"totalSolution", "constant/recipe", "missing"}},
+        {"negative spray rate", "constant/recipe", "sprayRate 8;", "sprayRate -8;", {"sprayRate", "constant/recipe"}},
+        {"negative transfer rate", "constant/mechanisticSchedule", "transferRate { top (0.5 0.5 0.4 0.4); }",
+         "transferRate { top (0.5 -0.5 0.4 0.4); }", {"transferRate/top", "constant/mechanisticSchedule", "negative"}},
+        {"theta_cf <= 0 given", "constant/populationBalanceProperties", "correction { model equation6.33; }",
+         "correction { model constant; thetaCf 0; }", {"thetaCf", "constant/populationBalanceProperties"}},
+        {"theta_cf <= 0 from eq 6.33", "constant/recipe", "atomisationPressure 1;", "atomisationPressure 6;",
+         {"theta_cf", "constant/mechanisticSchedule", "sprayResidenceTime"}},
+        {"schedule sizes do not match the grid", "constant/mechanisticSchedule", "meanSpeed (0.5 0.5 0.4 0.4);",
+         "meanSpeed (0.5 0.5 0.4);", {"meanSpeed", "constant/mechanisticSchedule", "3 values", "needs 4"}},
+        {"zero-width grid (base 1)", "constant/populationBalanceProperties", "base 2.9;", "base 1;",
+         {"grid/solid/base", "constant/populationBalanceProperties"}},
+        {"zero-width grid (no bins)", "constant/populationBalanceProperties", "bins 4; }\n    liquid", "bins 0; }\n    liquid",
+         {"grid/solid/bins", "constant/populationBalanceProperties"}},
+        {"not a number", "system/controlDict", "writeInterval 5;", "writeInterval five;", {"writeInterval", "system/controlDict"}},
+    };
+    int index = 0;
+    for (const Bad& b : bad) {
+        auto files = validCase();
+        files[b.file] = replaced(files[b.file], b.from, b.to);
+        const fs::path dir = root / ("bad" + std::to_string(index++));
+        writeCase(dir, files);
+        const Run r = run(exe, dir);
+        std::printf("  %s -> %s", b.what.c_str(), r.messages.c_str());
+        check.isTrue(b.what + ": non-zero exit status", r.status != 0);
+        for (const auto& word : b.mustName)
+            check.isTrue(b.what + ": message names '" + word + "'", r.messages.find(word) != std::string::npos);
+        check.isTrue(b.what + ": no results written", !fs::exists(dir / "postProcessing"));
+    }
+
+    // An integration failure after a successful run: nothing new, old results kept.
+    {
+        auto files = validCase();
+        files["system/controlDict"] = replaced(files["system/controlDict"], "integrator { method dormandPrince54; relTol 1e-5; splitStep 30; }",
+                                               "integrator { method explicitEuler; cflFraction 40; }");
+        fs::path dir = good;
+        std::ofstream(dir / "system/controlDict") << files["system/controlDict"];
+        const auto before = fs::last_write_time(results / "timeSeries.csv");
+        const Run r = run(exe, dir);
+        std::printf("  integration failure -> %s", r.messages.c_str());
+        check.isTrue("failed integration: non-zero exit status", r.status != 0);
+        check.isTrue("failed integration: reports the negative density", r.messages.find("negative number density") != std::string::npos);
+        check.isTrue("failed integration: earlier results kept unchanged", fs::exists(results / "timeSeries.csv")
+                                                                          && fs::last_write_time(results / "timeSeries.csv") == before);
+        check.isTrue("failed integration: no temporary folder", !fs::exists(good / "postProcessing/populationBalance/.0.partial"));
+    }
+    fs::remove_all(root);
+    return check.exitCode();
+}
