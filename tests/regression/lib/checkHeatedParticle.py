@@ -2,7 +2,7 @@
 T_p(t) = T_f - (T_f - T_p0) exp(-h A t/(m Cp)), h = Nu k_f/d_p from the
 case's correlation (spec cfd-dem.md section 5, validation.md section 3).
 
-Usage: checkHeatedParticle.py run-RanzMarshall run-Gunn run-longInterval
+Usage: checkHeatedParticle.py run-RanzMarshall run-Gunn run-longInterval run-heatedWalls
 
 For each correlation run: the time constant fitted to ln(T_f - T_p) within
 1 % of m Cp/(h A), and T_p within 1 % of (T_f - T_p0) of the lumped
@@ -12,7 +12,10 @@ simulated history is the lumped one delayed by one interval dt; that delay
 is part of the scheme and is left in the comparison (it costs dt/tau,
 0.35 % here). longInterval (dt twice the time constant): T_p at every
 coupling time equal to the delayed exact solution within 1e-3 of
-(T_f - T_p0), never above T_f.
+(T_f - T_p0), never above T_f. heatedWalls (walls at a fixed temperature
+above the air's): heat enters through the walls and the energy balance,
+walls included, closes within 1e-6 of the enthalpy in. Every run: energy
+balance within 1 % of the enthalpy in at every step.
 """
 import math
 import os
@@ -86,13 +89,33 @@ def check_long_interval(case):
     return ok
 
 
+def check_walls(case):
+    data = read_heat_balance(case)
+    walls = data["H_walls"]
+    ok = report("heatedWalls: mean heat flow in through the walls [W]",
+                walls.mean(), 0.0, "> 0", walls.mean() > 0)
+    rel = np.abs(data["relativeError"]).max()
+    ok &= report("heatedWalls: max |energy balance error|/enthalpy in",
+                 rel, 0.0, "1e-6", rel < 1e-6)
+    return ok
+
+
+def check_balance(case):
+    rel = np.abs(read_heat_balance(case)["relativeError"]).max()
+    return report("%s: max |energy balance error|/enthalpy in"
+                  % os.path.basename(os.path.normpath(case)), rel, 0.0, "0.01", rel < 0.01)
+
+
 def main(cases):
     ok = True
     for case in cases:
         if "longInterval" in case:
             ok &= check_long_interval(case)
+        elif "heatedWalls" in case:
+            ok &= check_walls(case)
         else:
             ok &= check_correlation(case)
+        ok &= check_balance(case)
     print("heatedParticle:", "PASS" if ok else "FAIL")
     return 0 if ok else 1
 
