@@ -31,6 +31,7 @@ Description
 #include "particleFluidCoupling.H"
 #include "particleFluidHeatExchange.H"
 #include "heatBalance.H"
+#include "granulationStatistics.H"
 
 int main(int argc, char *argv[])
 {
@@ -46,6 +47,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "createFields.H"
     #include "createHeatFields.H"
+    #include "createGranulationStatistics.H"
     #include "initContinuityErrs.H"
 
     // Fluid forces for the first DEM interval, void fraction at start
@@ -82,6 +84,10 @@ int main(int argc, char *argv[])
 
         coupling.write(p);
         runTime.write();
+        if (statistics && runTime.writeTime())
+        {
+            statistics->write();
+        }
 
         runTime.printExecutionTime(Info);
     }

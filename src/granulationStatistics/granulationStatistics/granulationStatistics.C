@@ -72,6 +72,7 @@ Foam::granulationStatistics::granulationStatistics
     lastStep_(-1),
     time_(0),
     stepsSinceSample_(0),
+    startSampled_(false),
     intervalStart_(0),
     windowEnd_(0),
     outputDir_
@@ -227,6 +228,17 @@ void Foam::granulationStatistics::step
                 stored[i] = compartmentOf(point(atom.x[i][0], atom.x[i][1], atom.x[i][2]));
             }
         }
+        if (!startSampled_)
+        {
+            startSampled_ = true;
+            labelList compartment(nlocal), sizeClass(nlocal);
+            for (int i = 0; i < nlocal; ++i)
+            {
+                compartment[i] = label(stored[i]);
+                sizeClass[i] = classes_.classOf(2*atom.radius[i]);
+            }
+            sampleNumbers(compartment, sizeClass);
+        }
         return;
     }
     lastStep_ = double(ntimestep);
@@ -264,13 +276,7 @@ void Foam::granulationStatistics::step
     if (++stepsSinceSample_ >= sampleInterval_)
     {
         stepsSinceSample_ = 0;
-        const label start = sampleCounts_.size();
-        sampleTimes_.append(time_);
-        sampleCounts_.resize(start + intervalOccupancy_.size(), 0);
-        for (int i = 0; i < nlocal; ++i)
-        {
-            sampleCounts_[start + index(compartment_[i], sizeClass_[i])] += 1;
-        }
+        sampleNumbers(compartment_, sizeClass_);
     }
 
     const demStep s
@@ -281,6 +287,22 @@ void Foam::granulationStatistics::step
     for (statisticsModel& model : models_)
     {
         model.step(s);
+    }
+}
+
+
+void Foam::granulationStatistics::sampleNumbers
+(
+    const labelList& compartment,
+    const labelList& sizeClass
+)
+{
+    const label start = sampleCounts_.size();
+    sampleTimes_.append(time_);
+    sampleCounts_.resize(start + intervalOccupancy_.size(), 0);
+    forAll(compartment, i)
+    {
+        sampleCounts_[start + index(compartment[i], sizeClass[i])] += 1;
     }
 }
 

@@ -134,6 +134,10 @@ class granulationStatistics
         DynamicList<scalar> sampleCounts_;
         label stepsSinceSample_;
 
+        //- The state at attach time has been sampled (the series starts
+        //  with it, so that crossings and numbers can be balanced)
+        bool startSampled_;
+
         scalar intervalStart_;
         scalar windowEnd_;
 
@@ -160,6 +164,9 @@ class granulationStatistics
 
         //- Account for one DEM step
         void step(int64_t ntimestep, int nlocal, double** fexternal);
+
+        //- Append the particle numbers of the local particles now
+        void sampleNumbers(const labelList& compartment, const labelList& sizeClass);
 
         //- The per-atom property fix that holds the compartment
         LAMMPS_NS::FixPropertyAtom& compartmentProperty() const;

@@ -23,6 +23,11 @@ Description
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 
+namespace LAMMPS_NS
+{
+    class LAMMPS;
+}
+
 namespace Foam
 {
 
@@ -97,6 +102,10 @@ public:
 
     //- Write DEM restart and particle dump for this output time
     virtual void write(const word& timeName) = 0;
+
+    //- The LIGGGHTS instance itself, for components that run inside its
+    //  step loop (granulation statistics) or exchange more (heat)
+    virtual LAMMPS_NS::LAMMPS& engine() const = 0;
 };
 
 } // End namespace Foam
