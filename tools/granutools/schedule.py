@@ -1,0 +1,177 @@
+"""granu-schedule: the population balance's mechanistic schedule from
+CFD-DEM runs.
+
+Each CFD-DEM run at one design point (air flow, inlet temperature) writes a
+granulation statistics summary (postProcessing/granulationStatistics/<t>/
+summary). This tool puts the summaries of several runs into one
+constant/mechanisticSchedule that the population balance driver
+(granulePBM) reads as it is:
+
+    granu-schedule -o constant/mechanisticSchedule \\
+        --point 80 303 runs/Q80/postProcessing/granulationStatistics/0/summary \\
+        --point 110 303 runs/Q110/postProcessing/granulationStatistics/0/summary \\
+        --compartment Bottom=bottom --compartment Top=top --classes 8
+
+From each summary and compartment (all quantities intensive, so they carry
+over from the simulated particles to the real population):
+
+    collisionFrequency   omega(i,j) = C_P1(i,j) N_c, the summary's
+                         collisionKernel (upper triangle made symmetric) [1/s]
+    collisionRate        C_P2(i), collisionRatePerParticle [1/s]
+    meanSpeed            meanSpeed [m/s]
+    transferRate         { <other> psi per class } [1/s] (outside dropped)
+    sprayResidenceTime   meanSprayTime [s], when the run had a spray zone
+    particleHeatingRate  number-weighted mean of heatingRate [K/s], when the
+                         run had heat transfer
+
+A run with one size class (a monodisperse DEM) can feed a population
+balance with several (--classes N): every class then gets the same values,
+and the schedule's description says so.
+"""
+
+import argparse
+import os
+import sys
+import tempfile
+
+from . import foam_dict
+
+
+class ScheduleError(ValueError):
+    pass
+
+
+def _symmetric(upper, n):
+    """Full n x n matrix from an upper triangle i <= j, row by row."""
+    if len(upper) != n * (n + 1) // 2:
+        raise ScheduleError(f"collisionKernel has {len(upper)} entries, not the {n * (n + 1) // 2} of {n} classes")
+    m = [[0.0] * n for _ in range(n)]
+    k = 0
+    for i in range(n):
+        for j in range(i, n):
+            m[i][j] = m[j][i] = float(upper[k])
+            k += 1
+    return m
+
+
+def _broadcast(values, n, what):
+    if len(values) == n:
+        return [float(v) for v in values]
+    if len(values) == 1:
+        return [float(values[0])] * n
+    raise ScheduleError(f"{what} has {len(values)} size classes; the schedule needs {n} (or a 1-class run)")
+
+
+def compartment_conditions(summary, dem_name, names, classes, source):
+    """The schedule entry of one compartment from a summary dictionary."""
+    if dem_name not in summary:
+        raise ScheduleError(f"{source}: no compartment {dem_name} (has {', '.join(summary.get('compartments', []))})")
+    c = summary[dem_name]
+    n_dem = len(summary["sizeClassEdges"]) - 1
+    n = classes or n_dem
+    entry = {}
+    if "collisionKernel" in c:
+        m = _symmetric(c["collisionKernel"], n_dem)
+        if n != n_dem:
+            if n_dem != 1:
+                raise ScheduleError(f"{source}: {n_dem} DEM size classes cannot fill {n}")
+            m = [[m[0][0]] * n for _ in range(n)]
+        entry["collisionFrequency"] = m
+        entry["collisionRate"] = _broadcast(c["collisionRatePerParticle"], n, f"{source}: collisionRatePerParticle")
+    if "meanSpeed" in c:
+        entry["meanSpeed"] = _broadcast(c["meanSpeed"], n, f"{source}: meanSpeed")
+    if "transferRate" in c:
+        entry["transferRate"] = {names[to]: _broadcast(v, n, f"{source}: transferRate {to}")
+                                 for to, v in c["transferRate"].items() if to in names}
+    if "meanSprayTime" in c:
+        entry["sprayResidenceTime"] = float(c["meanSprayTime"])
+    if "heatingRate" in c:
+        number = c["meanNumber"]
+        total = sum(number)
+        rates = c["heatingRate"]
+        entry["particleHeatingRate"] = sum(r * w for r, w in zip(rates, number)) / total if total > 0 else 0.0
+    return entry
+
+
+def build(points, names, classes):
+    """points: [(air flow m3/h, inlet temperature K, summary path)];
+    names: {DEM compartment: population balance compartment}."""
+    schedule = {}
+    one_class = []
+    for flow, temperature, path in points:
+        summary = foam_dict.read(path)
+        if len(summary["sizeClassEdges"]) == 2 and (classes or 1) > 1:
+            one_class.append(path)
+        entry = {"airFlow": flow, "inletTemperature": temperature}
+        for dem_name, pbm_name in names.items():
+            entry[pbm_name] = compartment_conditions(summary, dem_name, names, classes, path)
+        window = summary.get("averagingWindow", ["?", "?"])
+        schedule[f"Q{flow:g}_T{temperature:g}"] = (entry, path, window)
+    return schedule, one_class
+
+
+def write(path, schedule, one_class, flow_rule, command):
+    lines = ["FoamFile { version 2.0; format ascii; class dictionary; object mechanisticSchedule; }",
+             "// Written by granu-schedule from granulation statistics summaries of CFD-DEM runs:",
+             f"//   {command}"]
+    for name, (_, source, window) in schedule.items():
+        lines.append(f"//   {name}: {source}, averaged over {window[0]:g} to {window[1]:g} s"
+                     if all(isinstance(w, float) for w in window) else f"//   {name}: {source}")
+    note = "measured by CFD-DEM (granulationStatistics)"
+    if one_class:
+        note += "; one DEM size class copied to every population balance class"
+    lines += [f'description "{note}";', "",
+              "flowRule " + foam_dict.format_value(flow_rule), "", "points", "{"]
+    for name, (entry, _, _) in schedule.items():
+        lines.append(f"    {name}")
+        lines.append("    " + foam_dict.format_value(entry, "    "))
+    lines.append("}")
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".schedule.")
+    with os.fdopen(fd, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, path)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="granu-schedule", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog=__doc__.split("\n\n", 1)[1])
+    p.add_argument("--point", nargs=3, action="append", required=True,
+                   metavar=("AIRFLOW", "TEMPERATURE", "SUMMARY"),
+                   help="air flow [m3/h], inlet temperature [K], summary file of that run")
+    p.add_argument("--compartment", action="append", default=[], metavar="DEM=PBM",
+                   help="compartment name in the DEM statistics and in the population balance (default: same)")
+    p.add_argument("--classes", type=int, default=0, help="size classes of the population balance (default: the DEM's)")
+    p.add_argument("--initial-flow", type=float, default=80.0, help="air flow at the start [m3/h]")
+    p.add_argument("--increase-per-100g", type=float, default=10.0, help="air flow increase per 100 g sprayed [m3/h]")
+    p.add_argument("--update-every", type=float, default=100.0, help="g sprayed between flow updates")
+    p.add_argument("-o", "--output", required=True, help="schedule file to write")
+    a = p.parse_args(argv)
+    try:
+        points = [(float(f), float(t), s) for f, t, s in a.point]
+    except ValueError:
+        p.error("argument --point: AIRFLOW and TEMPERATURE must be numbers")
+    for _, _, s in points:
+        if not os.path.isfile(s):
+            p.error(f"argument --point: no summary file {s}")
+    names = dict(c.split("=", 1) for c in a.compartment) if a.compartment else None
+    try:
+        if names is None:
+            first = foam_dict.read(points[0][2])
+            names = {c: c for c in first["compartments"] if c != "outside"}
+        flows = [f for f, _, _ in points]
+        flow_rule = {"initialFlow": a.initial_flow, "increasePer100g": a.increase_per_100g,
+                     "minFlow": min(flows), "maxFlow": max(flows), "updateEvery": a.update_every}
+        schedule, one_class = build(points, names, a.classes)
+        write(a.output, schedule, one_class, flow_rule, "granu-schedule " + " ".join(argv or sys.argv[1:]))
+    except (ScheduleError, foam_dict.FoamDictError, KeyError) as e:
+        print(f"granu-schedule: {e}", file=sys.stderr)
+        return 1
+    print(f"wrote {a.output}: {len(schedule)} design points, compartments {', '.join(names.values())}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
