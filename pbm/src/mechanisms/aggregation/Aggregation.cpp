@@ -41,6 +41,10 @@ void Aggregation::addRate(const PopulationState& state, PopulationState& rate) c
             if (na == 0.0) continue;
             const Point xa = x[a];
             double lossA = 0.0;
+            // Neighbouring partners often send their aggregates to the same
+            // cell: sum those in registers and add them to the cell once.
+            int cell = -1;
+            double n = 0.0, s = 0.0, l = 0.0, g = 0.0;
             for (int p = t.rowStart[a]; p < t.rowStart[a + 1]; ++p) {
                 const Pair pair = pairs[p];
                 const int b = pair.partner;
@@ -49,9 +53,17 @@ void Aggregation::addRate(const PopulationState& state, PopulationState& rate) c
                 const double events = pair.eventRate * na * number[b];
                 lossA += events;
                 numberRate[b] -= events;
-                births_.add(pair.destination, events, events * (xa.s + x[b].s), events * (xa.l + x[b].l),
-                            events * (xa.g + x[b].g));
+                if (pair.destination != cell) {
+                    if (cell >= 0) births_.add(cell, n, s, l, g);
+                    cell = pair.destination;
+                    n = s = l = g = 0.0;
+                }
+                n += events;
+                s += events * (xa.s + x[b].s);
+                l += events * (xa.l + x[b].l);
+                g += events * (xa.g + x[b].g);
             }
+            if (cell >= 0) births_.add(cell, n, s, l, g);
             numberRate[a] -= lossA;
         }
         births_.placeInto(rate, c);
