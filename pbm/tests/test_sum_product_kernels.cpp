@@ -8,7 +8,7 @@
 //   pivot) within 1e-4 (the sectional number rate -beta1 M0 M1 is exact, so
 //   this measures the integrator), M1 conserved to 1e-12,
 //   M2 = 2 exp(2t) (55x its start) within 5 %, number L1 error against the
-//   Bessel solution within 3 %. (The cell average technique over-predicts M2
+//   Bessel solution within 1 % (measured 0.32 %). (The cell average technique over-predicts M2
 //   here: measured 23 % at ratio 2^(1/2), 3.8 % at 2^(1/4), 0.4 % at 2^(1/8).)
 // Product kernel beta2 u v, beta2 = 1, to tau = 0.4 (gelation at 0.5):
 //   M0 = M0(0) - M1^2 tau/2 (= 1 - tau/2) within 1e-4, M1 conserved to 1e-12, M2 = 2/(1 - 2 tau)
@@ -61,7 +61,7 @@ int main()
         check.atMost("sum kernel M1 drift (on + off grid)", std::abs(m1 - r.m1Start) / r.m1Start, 1e-12);
         check.relative("sum kernel M2 = 2 exp(2t)", moment(r.grid, r.state, 2), 2.0 * std::exp(2.0 * t), 0.05);
         const auto exact = cellNumbers(r.grid.axis(Solid), sumKernelExponential(1.0, 1.0, 1.0, t));
-        check.atMost("sum kernel L1 error in number", relativeL1(numbers(r.state), exact), 0.03);
+        check.atMost("sum kernel L1 error in number", relativeL1(numbers(r.state), exact), 0.01);
     }
     {
         const double tau = 0.4;
