@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# group: quick
+# Granulation statistics in parallel, free dynamics: 1050 spheres fall into
+# a box and settle (granuDEM, 0.3 s) on 1 and on 2 ranks. Collision,
+# crossing and particle counts are identical (each contact onset counted
+# once, also across the rank boundary); particle numbers add up to 1050 at
+# every sample; mean collision energies agree to 1e-6 (the force sums of two
+# decompositions differ in their last digits).
+set -euo pipefail
+command -v granuDEM > /dev/null || { echo "FAIL: granuDEM not found"; exit 1; }
+for ranks in 1 2; do
+    cp -r "$GRANU_PROJECT_DIR/tests/statistics/denseBed" "ranks$ranks"
+    ( cd "ranks$ranks"
+      if [ $ranks = 1 ]; then granuDEM; else mpirun -np 2 granuDEM -parallel; fi > log.granuDEM 2>&1 ) \
+        || { tail -20 "ranks$ranks/log.granuDEM"; echo "FAIL: granuDEM on $ranks rank(s)"; exit 1; }
+done
+grep -q "2 by 1 by 1 MPI processor grid" ranks2/log.liggghts || { echo "FAIL: LIGGGHTS did not run on 2 ranks"; exit 1; }
+
+PYTHONPATH="$GRANU_PROJECT_DIR/tests/statistics/lib" python3 - <<'PY'
+from statistics_output import read_dat, Checks
+c = Checks()
+out = "/postProcessing/granulationStatistics/0/"
+one, two = ({f: read_dat(f"ranks{r}{out}{f}.dat") for f in ("collisions", "transfer", "particleNumber")} for r in (1, 2))
+for f in ("transfer", "particleNumber"):
+    c.equal(f"{f}.dat identical on 1 and 2 ranks", one[f] == two[f], True)
+for k, v in one["collisions"].items():
+    if k.startswith("Ncol_"):
+        c.equal(f"{k} per interval on 1 and 2 ranks", v, two["collisions"][k])
+    if k.startswith("Ec_"):
+        for a, b in zip(v, two["collisions"][k]):
+            if a > 0:
+                c.close(f"{k} on 2 ranks vs 1 [J]", b, a, rel=1e-6)
+total = sum(sum(v) for k, v in one["collisions"].items() if k.startswith("Ncol_"))
+print(f"collisions counted: {total:.0f}")
+c.equal("collisions happened", total > 1000, True)
+n = one["particleNumber"]
+c.equal("particles per sample, summed over compartments",
+        {n["Bottom_c0"][i] + n["Top_c0"][i] + n["outside_c0"][i] for i in range(len(n["time"]))}, {1050.0})
+c.finish()
+PY
