@@ -4,21 +4,26 @@
 #include "fvMatrices.H"
 #include "mathematicalConstants.H"
 
+Foam::IOobject
+Foam::particleFluidHeatExchange::couplingHeader(const fvMesh& mesh)
+{
+    // Not registered: particleFluidCoupling holds the registered copy
+    return IOobject
+    (
+        "couplingProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
 bool Foam::particleFluidHeatExchange::enabled(const fvMesh& mesh)
 {
-    const IOdictionary coupling
-    (
-        IOobject
-        (
-            "couplingProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-    return coupling.getOrDefault<Switch>("heatTransfer", false);
+    return IOdictionary(couplingHeader(mesh))
+        .getOrDefault<Switch>("heatTransfer", false);
 }
 
 
@@ -114,19 +119,11 @@ Foam::particleFluidHeatExchange::particleFluidHeatExchange
             << exit(FatalIOError);
     }
 
-    const IOdictionary couplingDict
+    dem_ = demHeatExchange::New
     (
-        IOobject
-        (
-            "couplingProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
+        coupling.dem(),
+        IOdictionary(couplingHeader(mesh))
     );
-    dem_ = demHeatExchange::New(coupling.dem(), couplingDict);
 
     Info<< "Heat transfer: Nusselt correlation " << nusselt_->type()
         << ", Cp_f " << fluidHeatCapacity_ << " J/(kg K), k_f "
@@ -227,7 +224,9 @@ void Foam::particleFluidHeatExchange::sendHeatFlows(const volScalarField& T)
     {
         const label celli = particles.cell[i];
         heatFlow_[i] =
-            celli < 0 ? 0 : conductance_[i]*(T[celli] - particleTemperature_[i]);
+            celli < 0
+          ? 0
+          : conductance_[i]*(T[celli] - particleTemperature_[i]);
     }
     dem_->send(particles, heatFlow_);
 }

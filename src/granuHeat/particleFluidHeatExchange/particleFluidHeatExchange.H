@@ -92,6 +92,9 @@ class particleFluidHeatExchange
     volScalarField::Internal cellConductance_;
     volScalarField::Internal cellConductanceTemperature_;
 
+    //- constant/couplingProperties (holds the switch and demScript)
+    static IOobject couplingHeader(const fvMesh& mesh);
+
     //- constant/heatTransferProperties, refused when missing
     static IOobject propertiesHeader(const fvMesh& mesh);
 

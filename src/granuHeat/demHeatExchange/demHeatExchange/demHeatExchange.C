@@ -18,8 +18,9 @@ Foam::autoPtr<Foam::demHeatExchange> Foam::demHeatExchange::New
     if (!cstrIter.found())
     {
         FatalErrorInFunction
-            << "No heat exchange for exchange " << dem.type()  << " (key exchange in "
-            << dict.name() << "); heat transfer works with: "
+            << "No heat exchange for exchange " << dem.type()
+            << " (key exchange in " << dict.name()
+            << "); heat transfer works with: "
             << engineConstructorTablePtr_->sortedToc()
             << exit(FatalError);
     }
