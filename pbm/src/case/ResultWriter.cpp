@@ -45,14 +45,14 @@ private:
 
 void addStatisticsColumns(std::vector<std::string>& cols, const std::string& prefix)
 {
-    for (const char* name : {"number", "solidVolume_m3", "liquidVolume_m3", "gasVolume_m3", "d10_um", "d50_um",
+    for (const char* name : {"number", "solidVolume_m3", "liquidVolume_m3", "gasVolume_m3", "volumeMoment2_m6", "d10_um", "d50_um",
                              "d90_um", "liquidContent", "porosity", "gmd_um", "gsd"})
         cols.push_back(prefix + "_" + name);
 }
 
 void addStatistics(std::vector<double>& row, const SizeStatistics& s)
 {
-    for (double v : {s.number, s.solidVolume, s.liquidVolume, s.gasVolume, s.d10, s.d50, s.d90, s.liquidContent,
+    for (double v : {s.number, s.solidVolume, s.liquidVolume, s.gasVolume, s.volumeMoment2, s.d10, s.d50, s.d90, s.liquidContent,
                      s.porosity, s.gmd, s.gsd})
         row.push_back(v);
 }
@@ -90,16 +90,19 @@ std::string writeResults(const CaseDefinition& c, const CaseResults& results)
 
     const SieveSeries sieves;
     std::vector<std::string> sieveCols = {"time_s", "sprayed_g"};
-    for (int k = 0; k < sieves.classCount(); ++k)
-        sieveCols.push_back(k + 1 < sieves.classCount() ? "on" + std::to_string(static_cast<int>(sieves.screens[k])) + "um"
-                                                       : std::string("pan"));
+    for (const char* quantity : {"massFraction_", "number_"})
+        for (int k = 0; k < sieves.classCount(); ++k)
+            sieveCols.push_back(quantity + (k + 1 < sieves.classCount()
+                                                ? "on" + std::to_string(static_cast<int>(sieves.screens[k])) + "um"
+                                                : std::string("pan")));
     Table sieve(sieveCols);
     for (const OutputRow& r : results.rows) {
         std::vector<double> row = {r.time, r.sprayed};
         row.insert(row.end(), r.overall.sieveMassFraction.begin(), r.overall.sieveMassFraction.end());
+        row.insert(row.end(), r.overall.sieveNumber.begin(), r.overall.sieveNumber.end());
         sieve.addRow(row);
     }
-    sieve.write(partial, "sieve", "mass fraction retained per sieve class, all compartments");
+    sieve.write(partial, "sieve", "mass fraction and number of granules per sieve class, all compartments");
 
     std::vector<std::string> distCols = {"solidBin", "liquidBin", "gasBin", "solid_m3", "liquid_m3", "gas_m3", "diameter_um"};
     for (const auto& name : c.compartments) distCols.push_back(name + "_number");

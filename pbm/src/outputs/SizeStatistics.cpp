@@ -51,6 +51,7 @@ SizeStatistics sizeStatistics(const Grid& grid, const Material& material, const 
     SizeStatistics out;
     std::vector<std::pair<double, double>> byDiameter; // (d um, volume)
     std::vector<double> sieveMass(sieves.classCount(), 0.0);
+    out.sieveNumber.assign(sieves.classCount(), 0.0);
     for (int b = 0; b < grid.binCount(); ++b) {
         const double n = std::max(0.0, numbers[b]);
         const double s = grid.solid(b), l = grid.liquid(b), g = grid.gas(b), d = 1e6 * grid.diameter(b);
@@ -58,8 +59,10 @@ SizeStatistics sizeStatistics(const Grid& grid, const Material& material, const 
         out.solidVolume += n * s;
         out.liquidVolume += n * l;
         out.gasVolume += n * g;
+        out.volumeMoment2 += n * (s + l + g) * (s + l + g);
         byDiameter.emplace_back(d, n * (s + l + g));
         sieveMass[sieves.classOf(d)] += n * material.mass(s, l, g);
+        out.sieveNumber[sieves.classOf(d)] += n;
     }
     const double volume = out.solidVolume + out.liquidVolume + out.gasVolume;
     if (volume > 0.0) {

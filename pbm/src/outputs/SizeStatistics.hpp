@@ -28,11 +28,13 @@ struct SieveSeries {
 
 struct SizeStatistics {
     double number = 0, solidVolume = 0, liquidVolume = 0, gasVolume = 0;
+    double volumeMoment2 = 0;           // sum N V^2, m6
     double d10 = 0, d50 = 0, d90 = 0;   // um, volume-based
     double liquidContent = 0;           // rho_l L / (rho_s S), mass basis
     double porosity = 0;                // (L + G) / (S + L + G)
     double gmd = 0, gsd = 0;            // um, eqs 6.45-6.46 on the sieve classes
     std::vector<double> sieveMassFraction; // per sieve class, largest first
+    std::vector<double> sieveNumber;       // granules per sieve class
 };
 
 // numbers[b]: granules in bin b (one compartment or a sum of compartments).
