@@ -11,6 +11,14 @@ Description
 
         sizeClasses (0 2e-3 4e-3 1);     // m; default: one class (0 GREAT)
 
+    or the classes of a population balance grid (pbm/, its "solid" axis:
+    pivots s_i = coef base^(i-1) of granule solid volume [m3], cells
+    meeting half-way between pivots in volume), each volume taken as a
+    sphere's and its diameter multiplied by the similarity scale factor k_c
+    of a scaled DEM (granu-scale-bed); porosity and liquid are ignored:
+
+        sizeClassesFromGrid { coef 1.92e-13; base 2.9; bins 8; scaleFactor 4.35; }
+
 SourceFiles
     sizeClasses.C
 
@@ -32,8 +40,11 @@ class sizeClasses
 
 public:
 
-    //- From the optional entry "sizeClasses" of dict
+    //- From the optional entry "sizeClasses" or "sizeClassesFromGrid"
     explicit sizeClasses(const dictionary& dict);
+
+    //- Diameter edges of the classes of a geometric population balance grid
+    static scalarList gridEdges(const dictionary& gridDict);
 
     label size() const
     {
