@@ -5,7 +5,8 @@
 //
 // Also end to end: liquid on + off grid in the written time series equals the
 // initial liquid plus the solution sprayed, to the 10 significant digits of
-// the CSV (1e-9 relative).
+// the CSV (1e-9 relative); a 1-D constant-kernel case follows
+// M0 = 2 N0/(2 + beta N0 t) within 1e-6.
 #include <unistd.h>
 
 #include <algorithm>
@@ -158,6 +159,34 @@ int main(int argc, char** argv)
         check.relative("liquid on + off grid = initial + 20 g of solution", liquid1, liquid0 + 20e-3 / 1000.0, 1e-9);
         check.relative("all_number = top + bottom", rows.back()[col("all_number")],
                        rows.back()[col("top_number")] + rows.back()[col("bottom_number")], 1e-9);
+    }
+
+    // A 1-D case (solid only) with the constant kernel: 100 s of process
+    // (100 g at 60 g/min), N0 = 1e6, beta = 1e-7: M0 = 2 N0/(2 + beta N0 t).
+    {
+        auto files = validCase();
+        files["constant/populationBalanceProperties"] = std::string(header) + R"(
+compartments (bed);
+grid { solid { type geometric; coef 1e-12; base 1.4142135623730951; bins 40; } }
+initial { bins ( (bed 1 1 1 1e6) ); }
+aggregation { kernel constant; beta 1e-7; }
+)";
+        files["constant/recipe"] = replaced(replaced(files["constant/recipe"], "sprayRate 8;", "sprayRate 60;"),
+                                            "totalSolution 20;", "totalSolution 100;");
+        files.erase("constant/mechanisticSchedule");
+        files["system/controlDict"] = replaced(files["system/controlDict"], "writeInterval 5;", "writeInterval 50;");
+        const fs::path dir = root / "oneDimensional";
+        writeCase(dir, files);
+        const Run r = run(exe, dir);
+        check.isTrue("1-D constant-kernel case: exit status 0", r.status == 0);
+        std::vector<std::string> cols;
+        const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
+        const auto m0 = std::find(cols.begin(), cols.end(), "bed_number") - cols.begin();
+        check.isTrue("1-D case: rows at 0, 50, 100 g", series.size() == 3);
+        if (series.size() == 3) {
+            check.relative("1-D case: M0 at 50 s", series[1][m0], 2e6 / (2.0 + 1e-7 * 1e6 * 50.0), 1e-6);
+            check.relative("1-D case: M0 at 100 s", series[2][m0], 2e6 / (2.0 + 1e-7 * 1e6 * 100.0), 1e-6);
+        }
     }
 
     // Bad input: (what, file, text to replace, replacement, words the message must hold)

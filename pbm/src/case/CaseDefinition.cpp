@@ -24,9 +24,14 @@ Dictionary read(const std::string& directory, const char* relative)
 
 Axis readAxis(const Dictionary& d)
 {
-    d.allowOnly({"type", "coef", "base", "first", "step", "bins"});
     const std::string type = d.word("type");
-    if (type == "none") return Axis::absent();
+    if (type == "none") {
+        d.allowOnly({"type"});
+        return Axis::absent();
+    }
+    if (type == "geometric") d.allowOnly({"type", "coef", "base", "bins"});
+    else if (type == "uniform") d.allowOnly({"type", "first", "step", "bins"});
+    else d.fail("type", "unknown axis type '" + type + "' (geometric, uniform or none)");
     const int bins = d.integer("bins");
     if (bins < 1) d.fail("bins", "a grid needs at least one bin, got " + std::to_string(bins));
     if (type == "geometric") {
@@ -35,8 +40,7 @@ Axis readAxis(const Dictionary& d)
         if (!(base > 1.0)) d.fail("base", "must be > 1 (a base of 1 gives bins of zero width)");
         return Axis::geometric(coef, base, bins);
     }
-    if (type == "uniform") return Axis::uniform(d.positiveScalar("first"), d.positiveScalar("step"), bins);
-    d.fail("type", "unknown axis type '" + type + "' (geometric, uniform or none)");
+    return Axis::uniform(d.positiveScalar("first"), d.positiveScalar("step"), bins);
 }
 
 int compartmentIndex(const CaseDefinition& c, const Dictionary& d, const std::string& key, const std::string& name)
@@ -79,6 +83,9 @@ void readProperties(CaseDefinition& c, const Dictionary& d)
                  "liquidAddition", "consolidation", "transfer", "correction"});
     c.compartments = d.wordList("compartments");
     if (c.compartments.empty()) d.fail("compartments", "needs at least one compartment");
+    for (std::size_t i = 0; i < c.compartments.size(); ++i)
+        if (std::count(c.compartments.begin(), c.compartments.end(), c.compartments[i]) > 1)
+            d.fail("compartments", "'" + c.compartments[i] + "' is named twice");
 
     const Dictionary& g = d.subDict("grid");
     g.allowOnly({"solid", "liquid", "gas"});
