@@ -156,6 +156,7 @@ Foam::particleFluidCoupling::particleFluidCoupling
     nLeftMesh_(0),
     nFloored_(0),
     nChecked_(0),
+    mappedParticleVolume_(0),
     pressureDropPatches_
     (
         properties_.getOrDefault<wordList>("pressureDropPatches", wordList())
@@ -221,11 +222,12 @@ void Foam::particleFluidCoupling::openLog()
     );
     mkDir(dir);
     log_.reset(new OFstream(dir/"coupling.dat"));
+    log_().precision(10);
     log_()
         << "# time[s] particles leftMesh voidFractionFloored"
         << " pressureDrop[Pa]"
         << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
-        << " wallForces[s] wallFluid[s]" << nl;
+        << " wallForces[s] wallFluid[s] mappedParticleVolume[m3]" << nl;
 }
 
 
@@ -444,6 +446,8 @@ void Foam::particleFluidCoupling::updateVoidFraction()
 {
     scalarField particleVolume(mesh_.nCells(), Zero);
     voidFractionModel_->particleVolume(particles_, particleVolume);
+
+    mappedParticleVolume_ = gSum(particleVolume);
 
     scalarField& eps = voidFraction_.primitiveFieldRef();
     eps = 1 - particleVolume/mesh_.V();
@@ -673,7 +677,7 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
         {
             log_() << ' ' << t;
         }
-        log_() << endl;
+        log_() << ' ' << mappedParticleVolume_ << endl;
     }
     phaseTime_ = Zero;
 

@@ -27,7 +27,7 @@ Description
         + the keys of demExchange, voidFractionModel and dragModel.
 
     Output: postProcessing/granuFoam/<startTime>/coupling.dat, one line per
-    coupling step.
+    coupling step (columns named in its header).
 
 \*---------------------------------------------------------------------------*/
 
@@ -115,6 +115,9 @@ private:
 
     //- Particle count at the last particle checks
     label nChecked_;
+
+    //- Particle volume mapped to the cells before the floor [m3]
+    scalar mappedParticleVolume_;
 
     //- Patches for the logged pressure drop (empty: none)
     wordList pressureDropPatches_;

@@ -16,7 +16,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 from granuChecks import (Comparison, ergun_gradient, read_case_parameters,
-                         read_dump, read_internal_scalar,
+                         read_coupling_log, read_dump, read_internal_scalar,
                          read_velocity_programme, sphere_volume_between)
 
 RHO_F, NU_F, G = 1.184, 6.97e-5, 9.81       # ../shared/bed air, gravity
@@ -50,6 +50,12 @@ for t0, t1, U in read_velocity_programme(os.path.join(run, "caseParameters")):
         porosities.append(1 - solid / (AREA * (z_hi - z_lo)))
         p = read_internal_scalar(os.path.join(tdir, "p")).reshape(NZ, N_LAYER).mean(axis=1)
         gradients.append(RHO_F * (p[k_lo] - p[k_hi]) / (z_hi - z_lo) - RHO_F * G)
+    # The divided model keeps the total: the volume the solver mapped to the
+    # cells (before the floor) equals the particle volume of the dump
+    log = read_coupling_log(run)
+    mapped = log["mappedParticleVolume"][np.argmin(np.abs(log["time"] - t))]
+    check.relative(f"t = {t:.4g} s particle volume mapped to the cells [m3]",
+                   mapped, (4 / 3 * np.pi * R**3).sum(), 1e-7)
     eps = np.mean(porosities)
     # Median over the samples: particles creeping across void-fraction
     # sample points leave single-step pressure spikes in the instantaneous field
