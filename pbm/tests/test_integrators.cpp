@@ -6,6 +6,9 @@
 //   relTol 1e-6 within 1e-4 (relative);
 // - explicit Euler: first order (the error ratio between cflFraction 0.02 and
 //   0.01 gives an observed order within 0.9..1.1);
+// - Strang splitting of the same exchange into its two directions (each a
+//   Transfer of its own): second order in the split step (observed order
+//   between steps 0.5 s and 0.25 s within 1.8..2.2), number conserved to 1e-12;
 // - failures are errors, not clips: explicit Euler at 3x its emptying time
 //   reports a negative density; a step floor above the needed step, and a NaN
 //   from a rate, are reported as IntegrationError.
@@ -13,6 +16,7 @@
 
 #include "integrators/EmbeddedRungeKutta.hpp"
 #include "integrators/ExplicitEuler.hpp"
+#include "integrators/StrangSplitting.hpp"
 #include "mechanisms/transfer/Transfer.hpp"
 #include "support/Check.hpp"
 #include "support/Runs.hpp"
@@ -89,6 +93,26 @@ int main()
     const double e1 = exchange.errorWith(euler(0.02)), e2 = exchange.errorWith(euler(0.01));
     std::printf("explicit Euler errors: %.4e (step 0.02/psi), %.4e (0.01/psi)\n", e1, e2);
     check.absolute("explicit Euler observed order", std::log(e1 / e2) / std::log(2.0), 1.0, 0.1);
+
+    {
+        std::vector<std::vector<Eigen::VectorXd>> up(2, std::vector<Eigen::VectorXd>(2, Eigen::VectorXd::Zero(1))), down = up;
+        up[1][0] = Eigen::VectorXd::Constant(1, psiUp);
+        down[0][1] = Eigen::VectorXd::Constant(1, psiDown);
+        const Transfer upward(exchange.grid, up), downward(exchange.grid, down);
+        const RateFunction slow = [&](const PopulationState& y, PopulationState& r) { r.setZero(); upward.addRate(y, r); };
+        const RateFunction fast = [&](const PopulationState& y, PopulationState& r) { r.setZero(); downward.addRate(y, r); };
+        const EmbeddedRungeKutta inner = dormandPrince(1e-12);
+        double errors[2];
+        for (int i = 0; i < 2; ++i) {
+            PopulationState s = exchange.start();
+            double slowStep = 0.0, fastStep = 0.0;
+            StrangSplitting(inner, i == 0 ? 0.5 : 0.25).advance(s, 0.0, t1, slow, fast, slowStep, fastStep);
+            errors[i] = std::abs(s.number(0)[0] - Exchange::exactTop(t1)) / Exchange::exactTop(t1);
+            if (i == 0) check.relative("Strang splitting keeps the number", s.number(0)[0] + s.number(1)[0], 1.0, 1e-12);
+        }
+        std::printf("Strang splitting errors: %.4e (0.5 s), %.4e (0.25 s)\n", errors[0], errors[1]);
+        check.absolute("Strang splitting observed order", std::log(errors[0] / errors[1]) / std::log(2.0), 2.0, 0.2);
+    }
 
     ExplicitEulerSettings tooLarge;
     tooLarge.cflFraction = 3.0;
