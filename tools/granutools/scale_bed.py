@@ -213,6 +213,8 @@ def parse_args(argv):
     dem.add_argument("--non-dem-share", type=float, default=NON_DEM_SHARE,
                      help="share of the coupled run's time spent outside the DEM, -")
     p.add_argument("--csv", metavar="FILE", help="also write the table as CSV (quantity,unit,original,scaled)")
+    p.add_argument("--foam-dict", metavar="FILE",
+                   help="also write the scaled system as an OpenFOAM dictionary for a case to #include")
     args = p.parse_args(argv)
     if not 0.0 <= args.poisson_ratio < 0.5:
         p.error(f"argument --poisson-ratio: must be in [0, 0.5), got {args.poisson_ratio}")
@@ -237,6 +239,32 @@ def write_csv_atomically(path, rows):
             w.writerow(["quantity", "unit", "original", "scaled"])
             for name, unit, a, b in rows:
                 w.writerow([name, unit, f"{a:.6g}", f"{b:.6g}"])
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def write_foam_dict_atomically(path, scaled, dt, args):
+    """The scaled system as entries a case can #include (SI units)."""
+    lines = [
+        "// Scaled system written by granu-scale-bed: same Ar, Re_mf, U_mf and",
+        "// particle volume as the real batch (dissertation section 6.2.2).",
+        f"scaledParticles         {scaled.n_particles:.0f};",
+        f"scaledParticleDiameter  {scaled.d_p:.8g};   // m",
+        f"scaledParticleRadius    {0.5 * scaled.d_p:.8g};   // m",
+        f"scaledParticleDensity   {scaled.rho_p:.8g};   // kg/m3",
+        f"scaledGasViscosity      {scaled.nu_g:.8g};   // m2/s, kinematic",
+        f"gasDensity              {scaled.rho_g:.8g};   // kg/m3",
+        f"demTimeStepLimit        {dt:.8g};   // s, {args.rayleigh_fraction:g} of the Rayleigh time",
+    ]
+    def write(f):
+        f.write("\n".join(lines) + "\n")
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".granu-scale-bed.")
+    try:
+        with os.fdopen(fd, "w") as f:
+            write(f)
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)
@@ -290,6 +318,9 @@ def main(argv=None):
     if args.csv:
         write_csv_atomically(args.csv, rows)
         print(f"Table written to {args.csv}")
+    if args.foam_dict:
+        write_foam_dict_atomically(args.foam_dict, scaled, dt, args)
+        print(f"Scaled system written to {args.foam_dict}")
     return 0
 
 

@@ -148,3 +148,18 @@ def test_bad_input_names_the_option_and_writes_nothing(tmp_path, args, key):
     assert r.returncode == 2
     assert key in r.stderr
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_foam_dict_output_is_read_back(tmp_path):
+    """The dictionary a case #includes holds the scaled system of the table."""
+    from granutools import foam_dict
+    out = tmp_path / "scaledSystem"
+    r = run_tool("--particles", "5000", "--foam-dict", str(out))
+    assert r.returncode == 0, r.stderr
+    d = foam_dict.read(out)
+    original, _ = dissertation_beds()
+    scaled = sb.scaled_bed(original, 5000)
+    assert d["scaledParticleDiameter"] == pytest.approx(scaled.d_p, rel=1e-7)
+    assert d["scaledParticleDensity"] == pytest.approx(scaled.rho_p, rel=1e-7)
+    assert d["scaledGasViscosity"] == pytest.approx(scaled.nu_g, rel=1e-7)
+    assert d["demTimeStepLimit"] == pytest.approx(sb.dem_time_step(scaled, sb.Contact(1e6, 0.25, 0.2))[1], rel=1e-7)
