@@ -1,6 +1,6 @@
 """Heated fluidised bed (tutorials/granuFoam/heatedFluidisedBed).
 
-Usage: checkHeatedFluidisedBed.py run-base run-cool run-fast
+Usage: checkHeatedFluidisedBed.py run-base run-cool run-fast [run-conduction]
 
 1. Energy balance (spec cfd-dem.md section 5, validation.md section 3): in
    every run and at every coupling step, enthalpy in minus enthalpy out
@@ -13,6 +13,9 @@ Usage: checkHeatedFluidisedBed.py run-base run-cool run-fast
    "about 3"). Higher air flow heats faster: R(0.8 m/s)/R(0.6 m/s) > 1 and,
    for a bed that cools the air to the particle temperature (bed NTU about
    4 here), within 10 % of the enthalpy supply ratio 0.8/0.6.
+3. Conduction between touching particles (LIGGGHTS heat/gran) moves heat
+   between particles only: the balance still closes within 1 %, and the
+   bed heats at the rate without it within 5 % (the air supply sets it).
 """
 import os
 import sys
@@ -62,7 +65,7 @@ def check_balance(name, data):
     return ok
 
 
-def main(base, cool, fast):
+def main(base, cool, fast, conduction=None):
     ok = True
     rates = {}
     settings = {}
@@ -85,11 +88,17 @@ def main(base, cool, fast):
     ratio = rates["fast"] / rates["base"]
     ok &= report("R_Tp(%.1f m/s)/R_Tp(%.1f m/s)" % (U_f, U_b),
                  ratio, expected, "10 %", ratio > 1 and abs(ratio / expected - 1) < 0.10)
+    if conduction:
+        data = read_heat_balance(conduction)
+        ok &= check_balance("conduction", data)
+        ratio = heating_rate(data) / rates["base"]
+        ok &= report("R_Tp(with conduction)/R_Tp(without)", ratio, 1.0,
+                     "5 %", abs(ratio - 1) < 0.05)
     print("heatedFluidisedBed:", "PASS" if ok else "FAIL")
     return 0 if ok else 1
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
-        sys.exit("usage: checkHeatedFluidisedBed.py run-base run-cool run-fast")
+    if len(sys.argv) not in (4, 5):
+        sys.exit("usage: checkHeatedFluidisedBed.py run-base run-cool run-fast [run-conduction]")
     sys.exit(main(*sys.argv[1:]))
