@@ -23,6 +23,11 @@ Description
 
     with K and f_p from constant/couplingProperties' drag and coupling.
 
+    With 'heatTransfer on' there, step 3 is followed by the air energy
+    equation with the particles' convective heat implicit in T, and each
+    particle's heat is handed to the DEM for the next interval (TEqn.H,
+    src/granuHeat/README.md).
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
