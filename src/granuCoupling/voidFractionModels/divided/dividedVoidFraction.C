@@ -95,19 +95,42 @@ void Foam::voidFractionModels::divided::particleVolume
         for (const vector& offset : offsets_)
         {
             const point x = centre + R*offset;
-            bool inCentreCell = centreCell >= 0;
+            label celli = centreCell;
+            label exitFace = -1;
             for (const label facei : crossedFaces)
             {
                 const scalar outward =
                     (x - faceCentres[facei]) & faceAreas[facei];
                 if ((owner[facei] == centreCell ? outward : -outward) > 0)
                 {
-                    inCentreCell = false;
+                    exitFace = facei;
                     break;
                 }
             }
-            const label celli =
-                inCentreCell ? centreCell : findParticleCell(search_, x, seed);
+            if (centreCell < 0)
+            {
+                celli = findParticleCell(search_, x, seed);
+            }
+            else if (exitFace >= 0)
+            {
+                // Usually in the cell across the face it left by
+                celli = -1;
+                if (mesh_.isInternalFace(exitFace))
+                {
+                    const label across =
+                        owner[exitFace] == centreCell
+                      ? mesh_.faceNeighbour()[exitFace]
+                      : owner[exitFace];
+                    if (mesh_.pointInCell(x, across, polyMesh::FACE_PLANES))
+                    {
+                        celli = across;
+                    }
+                }
+                if (celli < 0)
+                {
+                    celli = findParticleCell(search_, x, seed);
+                }
+            }
             if (celli >= 0)
             {
                 volume[celli] += pointVolume;

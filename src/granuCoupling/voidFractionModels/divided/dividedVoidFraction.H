@@ -7,7 +7,8 @@ Description
     share: two shells of equal volume (sample radii at the middle of each
     shell's volume, 0.630 R and 0.909 R) times 14 directions (6 axes, 8
     diagonals). Each point's share goes to the cell holding it; shares whose
-    point is outside the mesh (particle touching a wall) go to the centre's
+    point is outside the mesh (particle touching a wall, or reaching across
+    a cyclic patch: not mapped to the periodic image) go to the centre's
     cell, so the total is kept. Robust down to cells of 1.5-3 diameters
     (minCellSizeRatio default 1.5).
 
