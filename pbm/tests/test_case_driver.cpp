@@ -189,6 +189,19 @@ aggregation { kernel constant; beta 1e-7; }
         }
     }
 
+    // Specific collision energies in place of mean speeds.
+    {
+        auto files = validCase();
+        files["constant/mechanisticSchedule"] = replaced(
+            replaced(files["constant/mechanisticSchedule"], "meanSpeed (0.5 0.5 0.4 0.4);", "collisionEnergy uniform 0.2;"),
+            "meanSpeed uniform 0.7;", "collisionEnergy uniform 0.3;");
+        const fs::path dir = root / "energies";
+        writeCase(dir, files);
+        const Run r = run(exe, dir);
+        if (r.status != 0) std::printf("%s", r.messages.c_str());
+        check.isTrue("a schedule with collisionEnergy instead of meanSpeed runs", r.status == 0);
+    }
+
     // Bad input: (what, file, text to replace, replacement, words the message must hold)
     struct Bad {
         std::string what, file, from, to;
@@ -210,6 +223,10 @@ aggregation { kernel constant; beta 1e-7; }
          {"grid/solid/base", "constant/populationBalanceProperties"}},
         {"zero-width grid (no bins)", "constant/populationBalanceProperties", "bins 4; }\n    liquid", "bins 0; }\n    liquid",
          {"grid/solid/bins", "constant/populationBalanceProperties"}},
+        {"asymmetric collision energies", "constant/mechanisticSchedule", "meanSpeed (0.5 0.5 0.4 0.4);",
+         "collisionEnergy ((1 2 3 4) (1 2 3 4) (1 2 3 4) (1 2 3 4));", {"collisionEnergy", "constant/mechanisticSchedule", "symmetric"}},
+        {"collision energies at one point only", "constant/mechanisticSchedule", "meanSpeed (0.5 0.5 0.4 0.4);",
+         "collisionEnergy uniform 0.2;", {"collisionEnergy", "constant/mechanisticSchedule", "not at others"}},
         {"not a number", "system/controlDict", "writeInterval 5;", "writeInterval five;", {"writeInterval", "system/controlDict"}},
     };
     int index = 0;

@@ -5,7 +5,9 @@
 //   is zero to 1e-12 relative to the gross rates; transfer keeps the number;
 // - aggregation: births equal half the deaths in number for every
 //   evaluation (deaths from an independent double loop over the kernel), to
-//   1e-12; the mechanistic kernel is symmetric (exactly);
+//   1e-12; the mechanistic kernel is symmetric (exactly), with energies from
+//   mean speeds (compartment 1) and from a specific collision energy
+//   (compartment 2, E_c = m_hat e to 1e-12);
 // - all mechanisms together over 600 s (Dormand-Prince): total s conserved to
 //   1e-12, total liquid = initial + spray rate * t to 1e-12;
 // - consolidation: each granule's porosity follows d(eps)/dt =
@@ -91,6 +93,11 @@ std::vector<AggregationCollisionData> collisionData(int compartments, std::mt199
             for (int j = 0; j <= i; ++j) d.pairFrequency(i, j) = d.pairFrequency(j, i) = 1e-8 * u(rng);
         d.meanSpeed = Eigen::VectorXd::NullaryExpr(8, [&]() { return u(rng); });
         d.correction = u(rng);
+        if (c == 1) { // the second compartment takes its energies from a specific collision energy
+            d.specificEnergy.resize(8, 8);
+            for (int i = 0; i < 8; ++i)
+                for (int j = 0; j <= i; ++j) d.specificEnergy(i, j) = d.specificEnergy(j, i) = 0.5 * u(rng);
+        }
         out.push_back(d);
     }
     return out;
@@ -157,6 +164,17 @@ int main()
                 asymmetry = std::max(asymmetry, std::abs(kernel.value(c, a, b) - kernel.value(c, b, a)) /
                                                     std::max(1e-300, std::abs(kernel.value(c, a, b))));
     check.atMost("mechanistic kernel asymmetry beta(a,b) vs beta(b,a)", asymmetry, 0.0);
+    {
+        // With a specific collision energy e (J/kg), E_c = m_hat e for the
+        // population's own granule masses.
+        const int a = grid.index(2, 3, 1), b = grid.index(5, 1, 4);
+        const double ma = material.mass(grid.solid(a), grid.liquid(a), grid.gas(a));
+        const double mb = material.mass(grid.solid(b), grid.liquid(b), grid.gas(b));
+        std::mt19937 again(2024);
+        const auto data = collisionData(2, again);
+        check.relative("collision energy = reduced mass * specific energy", kernel.collisionEnergy(1, a, b),
+                       ma * mb / (ma + mb) * data[1].specificEnergy(2, 5), 1e-12);
+    }
 
     // All mechanisms over time: the spray adds liquid, nothing else creates or
     // destroys any phase.

@@ -207,8 +207,8 @@ CompartmentConditions readConditions(const CaseDefinition& c, const Dictionary& 
     const int classes = c.grid->axis(Solid).size();
     const bool mechanisticAggregation = c.aggregation && c.aggregation->kernel == "mechanistic";
     const bool mechanisticBreakage = c.breakage && c.breakage->selection == "mechanistic";
-    d.allowOnly({"collisionFrequency", "collisionRate", "meanSpeed", "transferRate", "sprayResidenceTime",
-                 "particleHeatingRate"});
+    d.allowOnly({"collisionFrequency", "collisionRate", "meanSpeed", "collisionEnergy", "transferRate",
+                 "sprayResidenceTime", "particleHeatingRate"});
     CompartmentConditions k;
     if (mechanisticAggregation) {
         k.collisionFrequency = d.matrix("collisionFrequency", classes, classes);
@@ -217,7 +217,14 @@ CompartmentConditions readConditions(const CaseDefinition& c, const Dictionary& 
             d.fail("collisionFrequency", "must be symmetric (collisions are counted once per pair)");
     }
     if (mechanisticBreakage) k.collisionRate = nonNegativeVector(d, "collisionRate", classes);
-    if (mechanisticAggregation || mechanisticBreakage) k.meanSpeed = nonNegativeVector(d, "meanSpeed", classes);
+    if ((mechanisticAggregation || mechanisticBreakage) && d.has("collisionEnergy")) {
+        k.collisionEnergy = d.matrix("collisionEnergy", classes, classes);
+        if ((k.collisionEnergy.array() < 0.0).any()) d.fail("collisionEnergy", "negative energy");
+        if (!k.collisionEnergy.isApprox(k.collisionEnergy.transpose(), 0.0))
+            d.fail("collisionEnergy", "must be symmetric (one value per pair of classes)");
+    } else if (mechanisticAggregation || mechanisticBreakage) {
+        k.meanSpeed = nonNegativeVector(d, "meanSpeed", classes);
+    }
     k.transferRate.assign(c.compartments.size(), Eigen::VectorXd::Zero(classes));
     if (c.transfer && c.compartments.size() > 1) {
         const Dictionary& t = d.subDict("transferRate");
@@ -276,6 +283,12 @@ void readSchedule(CaseDefinition& c, const Dictionary& d)
         points.push_back(std::move(op));
     }
     if (points.empty()) d.fail("points", "no operating points");
+    // Interpolation needs the same quantities at every point.
+    for (std::size_t i = 0; i < c.compartments.size(); ++i)
+        for (const OperatingPoint& op : points)
+            if ((op.compartments[i].collisionEnergy.size() > 0) != (points[0].compartments[i].collisionEnergy.size() > 0))
+                pts.subDict(op.name).subDict(c.compartments[i]).fail(
+                    "collisionEnergy", "given at some operating points and not at others (" + points[0].name + ")");
     c.schedule.emplace(rule, std::move(points));
 }
 

@@ -81,7 +81,7 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
                 const double n = state.number(i).sum();
                 data.push_back({n > 0.0 ? pairCollisionFrequency(k.collisionFrequency, n)
                                         : Eigen::MatrixXd::Zero(k.collisionFrequency.rows(), k.collisionFrequency.cols()),
-                                k.meanSpeed, correctionFor(c, k, c.compartments[i])});
+                                k.meanSpeed, correctionFor(c, k, c.compartments[i]), k.collisionEnergy});
             }
             kernel = std::make_unique<MechanisticKernel>(grid, c.material, a.beta0, a.minLiquidContent, std::move(data));
         }
@@ -95,7 +95,8 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
             std::vector<BreakageCollisionData> data;
             for (int i = 0; i < compartments; ++i) {
                 const CompartmentConditions& k = (*conditions)[i];
-                data.push_back({k.collisionRate, k.meanSpeed, correctionFor(c, k, c.compartments[i])});
+                data.push_back({k.collisionRate, k.meanSpeed, correctionFor(c, k, c.compartments[i]),
+                                k.collisionEnergy.size() > 0 ? Eigen::VectorXd(k.collisionEnergy.diagonal()) : Eigen::VectorXd()});
             }
             selection = std::make_unique<MechanisticSelection>(grid, c.material, c.breakage->beta1, std::move(data));
         }

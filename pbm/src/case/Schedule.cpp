@@ -30,6 +30,7 @@ std::vector<CompartmentConditions> blend(const std::vector<CompartmentConditions
         o.collisionFrequency = (1 - w) * x.collisionFrequency + w * y.collisionFrequency;
         o.collisionRate = (1 - w) * x.collisionRate + w * y.collisionRate;
         o.meanSpeed = (1 - w) * x.meanSpeed + w * y.meanSpeed;
+        if (x.collisionEnergy.size() > 0) o.collisionEnergy = (1 - w) * x.collisionEnergy + w * y.collisionEnergy;
         for (std::size_t to = 0; to < x.transferRate.size(); ++to)
             o.transferRate.push_back((1 - w) * x.transferRate[to] + w * y.transferRate[to]);
         o.sprayResidenceTime = (1 - w) * x.sprayResidenceTime + w * y.sprayResidenceTime;

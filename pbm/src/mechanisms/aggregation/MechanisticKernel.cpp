@@ -11,7 +11,10 @@ MechanisticKernel::MechanisticKernel(const Grid& grid, const Material& material,
 {
     const int classes = grid.axis(Solid).size();
     for (const auto& d : data_) {
-        if (d.pairFrequency.rows() != classes || d.pairFrequency.cols() != classes || d.meanSpeed.size() != classes)
+        const bool energies = d.specificEnergy.size() > 0;
+        if (d.pairFrequency.rows() != classes || d.pairFrequency.cols() != classes
+            || (energies ? d.specificEnergy.rows() != classes || d.specificEnergy.cols() != classes
+                         : d.meanSpeed.size() != classes))
             throw std::invalid_argument("mechanistic kernel: collision data do not match the solid classes of the grid");
         if (!(d.correction > 0.0))
             throw std::invalid_argument("mechanistic kernel: theta_cf must be positive");
@@ -24,7 +27,9 @@ double MechanisticKernel::collisionEnergy(int c, int a, int b) const
     const double ma = material_.mass(g.solid(a), g.liquid(a), g.gas(a));
     const double mb = material_.mass(g.solid(b), g.liquid(b), g.gas(b));
     const double reducedMass = ma * mb / (ma + mb);
-    const double speed = data_[c].meanSpeed[g.solidClass(a)] + data_[c].meanSpeed[g.solidClass(b)];
+    const AggregationCollisionData& d = data_[c];
+    if (d.specificEnergy.size() > 0) return reducedMass * d.specificEnergy(g.solidClass(a), g.solidClass(b));
+    const double speed = d.meanSpeed[g.solidClass(a)] + d.meanSpeed[g.solidClass(b)];
     return 0.5 * reducedMass * speed * speed;
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 // Mechanistic aggregation kernel of eq 6.27:
 //     beta = beta_0 * theta_cf * C_P1(a,b) * E_c(a,b) * eta(a,b)
-// with E_c = 0.5 m_hat v_hat^2, m_hat = m_a m_b/(m_a + m_b), v_hat = v_a + v_b
-// (as printed: the sum of the class mean speeds), and eta = 1 when either
-// granule holds at least LC_min liquid (mass basis). Collision frequencies and
-// speeds are per solid size class (the first grid coordinate).
+// with E_c = 0.5 m_hat v_hat^2, m_hat = m_a m_b/(m_a + m_b), and eta = 1 when
+// either granule holds at least LC_min liquid (mass basis). v_hat^2/2 is the
+// specific collision energy (J per kg of reduced mass) when the CFD-DEM run
+// supplies it (half the mean squared impact speed: intensive, so it carries
+// over from the DEM's scaled particles); otherwise v_hat = v_a + v_b, the sum
+// of the class mean speeds, as printed. All inputs are per solid size class
+// (the first grid coordinate).
 #include <vector>
 
 #include <Eigen/Dense>
@@ -17,8 +20,9 @@ namespace pbm {
 
 struct AggregationCollisionData {
     Eigen::MatrixXd pairFrequency; // C_P1(i,j), 1/s per pair of granules of the population
-    Eigen::VectorXd meanSpeed;     // m/s per solid class
+    Eigen::VectorXd meanSpeed;     // m/s per solid class (used without specificEnergy)
     double correction;             // theta_cf
+    Eigen::MatrixXd specificEnergy{}; // J/kg of reduced mass per class pair; empty: from meanSpeed
 };
 
 class MechanisticKernel : public AggregationKernel {

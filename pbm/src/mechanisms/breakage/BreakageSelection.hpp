@@ -31,12 +31,15 @@ private:
 
 struct BreakageCollisionData {
     Eigen::VectorXd collisionRate; // C_P2 per solid class, collisions per granule per second
-    Eigen::VectorXd meanSpeed;     // m/s per solid class
+    Eigen::VectorXd meanSpeed;     // m/s per solid class (used without specificEnergy)
     double correction;             // theta_cf
+    Eigen::VectorXd specificEnergy{}; // J/kg of reduced mass, collisions within a class; empty: from meanSpeed
 };
 
 // Eq 6.37: beta_break = beta_1 * C_P2 * E_c * V / theta_cf, with E_c = 0.5 m v^2
-// of the granule at its class mean speed. As with the printed b_uni, a granule
+// of the granule at its class mean speed, or, when the CFD-DEM run supplies
+// the specific collision energy e of the class, E_c = (m/2) e (the reduced
+// mass of two granules of the class). As with the printed b_uni, a granule
 // breaks only if there is a smaller bin in every resolved coordinate.
 class MechanisticSelection : public BreakageSelection {
 public:
