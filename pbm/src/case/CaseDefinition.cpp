@@ -9,11 +9,19 @@
 
 namespace pbm {
 
-bool CaseDefinition::needsSchedule() const
+double correctionCoefficient(const Recipe& recipe, const CompartmentConditions& conditions)
 {
-    return (aggregation && aggregation->kernel == "mechanistic") || (breakage && breakage->selection == "mechanistic")
-           || transfer;
+    return correctionCoefficient(CorrectionInputs{recipe.atomisationPressure, recipe.disintegrant,
+                                                  conditions.particleHeatingRate, conditions.sprayResidenceTime,
+                                                  recipe.sprayRate});
 }
+
+bool CaseDefinition::usesMechanisticRates() const
+{
+    return (aggregation && aggregation->kernel == "mechanistic") || (breakage && breakage->selection == "mechanistic");
+}
+
+bool CaseDefinition::needsSchedule() const { return usesMechanisticRates() || transfer; }
 
 namespace {
 
@@ -234,7 +242,7 @@ CompartmentConditions readConditions(const CaseDefinition& c, const Dictionary& 
             k.transferRate[index] = nonNegativeVector(t, to, classes);
         }
     }
-    if (c.correction.fromEquation && (mechanisticAggregation || mechanisticBreakage)) {
+    if (c.correction.fromEquation && c.usesMechanisticRates()) {
         k.sprayResidenceTime = d.nonNegativeScalar("sprayResidenceTime");
         k.particleHeatingRate = d.scalar("particleHeatingRate");
     }
@@ -268,11 +276,10 @@ void readSchedule(CaseDefinition& c, const Dictionary& d)
         op.inletTemperature = p.positiveScalar("inletTemperature");
         for (std::size_t i = 0; i < c.compartments.size(); ++i)
             op.compartments.push_back(readConditions(c, p.subDict(c.compartments[i]), static_cast<int>(i)));
-        if (c.correction.fromEquation && (c.aggregation || c.breakage)) {
+        if (c.correction.fromEquation && c.usesMechanisticRates()) {
             for (std::size_t i = 0; i < c.compartments.size(); ++i) {
                 const auto& k = op.compartments[i];
-                const double theta = correctionCoefficient({c.recipe.atomisationPressure, c.recipe.disintegrant,
-                                                            k.particleHeatingRate, k.sprayResidenceTime, c.recipe.sprayRate});
+                const double theta = correctionCoefficient(c.recipe, k);
                 if (!(theta > 0.0))
                     p.subDict(c.compartments[i]).fail("sprayResidenceTime",
                         "theta_cf of eq 6.33 is " + std::to_string(theta) + " <= 0 with this particleHeatingRate, "

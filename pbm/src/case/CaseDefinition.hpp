@@ -82,10 +82,15 @@ struct CaseDefinition {
     double writeInterval = 50; // g of solution between output rows
     std::string outputName = "populationBalance";
 
+    // Mechanistic aggregation or breakage: collision data and theta_cf needed.
+    bool usesMechanisticRates() const;
     bool needsSchedule() const;
 };
 
 CaseDefinition readCase(const std::string& directory);
+
+// theta_cf of eq 6.33 for the case's recipe and one compartment's conditions.
+double correctionCoefficient(const Recipe& recipe, const CompartmentConditions& conditions);
 
 // File names relative to the case, as errors quote them.
 namespace caseFiles {

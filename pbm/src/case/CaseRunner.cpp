@@ -38,8 +38,7 @@ namespace {
 double correctionFor(const CaseDefinition& c, const CompartmentConditions& k, const std::string& compartment)
 {
     if (!c.correction.fromEquation) return c.correction.value;
-    const double theta = correctionCoefficient(
-        {c.recipe.atomisationPressure, c.recipe.disintegrant, k.particleHeatingRate, k.sprayResidenceTime, c.recipe.sprayRate});
+    const double theta = correctionCoefficient(c.recipe, k);
     if (!(theta > 0.0))
         throw InputError(caseFiles::schedule, compartment + "/sprayResidenceTime", 0,
                          "theta_cf of eq 6.33 is " + std::to_string(theta)
