@@ -10,6 +10,9 @@
 //   (compartment 2, E_c = m_hat e to 1e-12);
 // - all mechanisms together over 600 s (Dormand-Prince): total s conserved to
 //   1e-12, total liquid = initial + spray rate * t to 1e-12;
+// - liquid addition: shares per granule equal (as printed) or proportional to
+//   d^2 (1e-12), adding up to the spray rate (1e-12), only in the spray
+//   compartment;
 // - consolidation: each granule's porosity follows d(eps)/dt =
 //   -beta_con (eps - eps_min) to 1e-12, s and l do not change, and a
 //   population on a fine gas grid follows eps_min + (eps0 - eps_min)
@@ -199,6 +202,29 @@ int main()
         check.relative("all mechanisms: total solid conserved", after.solid, before.solid, 1e-12);
         check.relative("all mechanisms: liquid = initial + spray * t", after.liquid, before.liquid + sprayRate * t, 1e-12);
         check.atLeast("all mechanisms: liquid sprayed / initial liquid (the check has something to check)", sprayRate * t / before.liquid, 4.0);
+    }
+
+    // Liquid addition (eq 6.39): every granule gets the same share, or a share
+    // proportional to d^2, and the shares add up to the spray rate.
+    for (const SprayDistribution how : {SprayDistribution::PerParticle, SprayDistribution::SurfaceArea}) {
+        const std::string tag = how == SprayDistribution::PerParticle ? "per particle" : "surface area";
+        const int a = grid.index(0, 0, 2), b = grid.index(5, 0, 1);
+        PopulationState state(grid.binCount(), 2);
+        state.number(0)[a] = 3e9;
+        state.number(0)[b] = 2e8;
+        const double u = 1e-7;
+        const LiquidAddition spray(grid, u, how, {{0, 1.0}});
+        PopulationState rate(grid.binCount(), 2);
+        rate.setZero();
+        spray.addRate(state, rate);
+        const double dl = grid.axis(Liquid).pivot(1) - grid.axis(Liquid).pivot(0);
+        const double ga = -rate.number(0)[a] * dl / state.number(0)[a], gb = -rate.number(0)[b] * dl / state.number(0)[b];
+        const double ratio = how == SprayDistribution::PerParticle ? 1.0 : std::pow(grid.diameter(b) / grid.diameter(a), 2);
+        check.relative("liquid addition " + tag + ": dl/dt ratio of two bins", gb / ga, ratio, 1e-12);
+        check.relative("liquid addition " + tag + ": shares add up to the spray rate",
+                       state.number(0)[a] * ga + state.number(0)[b] * gb, u, 1e-12);
+        check.atMost("liquid addition " + tag + ": nothing for the compartment without spray",
+                     rate.number(1).cwiseAbs().sum(), 0.0);
     }
 
     // Consolidation.
