@@ -488,10 +488,11 @@ void Foam::particleFluidCoupling::computeForces
 
     // Fluid stresses acting on particle volumes (model A): kinematic
     // pressure gradient and divergence of the viscous stress, cell values
-    volVectorField gradp(fvc::grad(p));
+    tmp<volVectorField> tgradp;
     tmp<volVectorField> tdivTau;
     if (modelA)
     {
+        tgradp = fvc::grad(p);
         tdivTau = fvc::laplacian(nu, U) + fvc::div(nu*dev2(T(fvc::grad(U))));
     }
 
@@ -554,7 +555,7 @@ void Foam::particleFluidCoupling::computeForces
         vector fromFluid = drag.explicitForce;
         if (modelA)
         {
-            particleOnly = rho*Vp*(tdivTau()[celli] - gradp[celli]);
+            particleOnly = rho*Vp*(tdivTau()[celli] - tgradp()[celli]);
         }
         else
         {
