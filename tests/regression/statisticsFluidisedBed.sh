@@ -6,17 +6,17 @@
 # particles than Top and has more collisions per particle; crossings balance
 # exactly: up minus down equals the loss of Bottom's population between the
 # first and last sample (a conservation law the counting must obey).
-# In the full set (tests/Alltest -full) the run lasts 4 s and the flux up
+# In the full set (tests/Alltest -full) the run lasts 8 s and the flux up
 # must equal the flux down within 5 % over the window from 1 s: the bed
 # slugs in this narrow column (Bottom's count swings by about 150 within
-# 0.2 s), so a shorter window cannot be steady to 5 %.
+# 0.2 s), so the window must hold many swings (1-4 s gave 0.947).
 set -euo pipefail
 command -v granuFoam > /dev/null || { echo "FAIL: granuFoam not found"; exit 1; }
 here="$GRANU_PROJECT_DIR/tests/statistics/fluidisedBed"
 cp -r "$GRANU_PROJECT_DIR/tutorials/granuFoam/shared/bed" case
 cp "$here/caseParameters" case/caseParameters
 if [ "${GRANU_TEST_MODE:-quick}" = full ]; then
-    sed -i 's/^endTime .*/endTime 4.0;/; s/^    (0.8     (0 0 0.6))/    (4.0     (0 0 0.6))/' case/caseParameters
+    sed -i 's/^endTime .*/endTime 8.0;/; s/^    (0.8     (0 0 0.6))/    (8.0     (0 0 0.6))/' case/caseParameters
     window_start=1.0
 else
     window_start=0.3

@@ -1,0 +1,52 @@
+"""granu-report on a synthetic run: the summary's numbers and the plots."""
+
+import math
+import subprocess
+import sys
+
+import pytest
+
+
+def write_case(case):
+    (case / "constant").mkdir(parents=True)
+    (case / "constant" / "scaledSystem").write_text(
+        "scaledParticles 40000;\nscaledParticleDiameter 0.004;\nscaledParticleDensity 400;\ngasDensity 1.2;\n")
+    (case / "caseParameters").write_text("nParticles 1000;\ndistributorDiameter 0.1;\n")
+    gf = case / "postProcessing" / "granuFoam" / "0"
+    gf.mkdir(parents=True)
+    rows = "\n".join(f"{t:.2f} 1000 0 0 {100.0 if t > 0.5 else 50.0} 0 0 0 0 0 0" for t in [0.1 * i for i in range(1, 11)])
+    (gf / "coupling.dat").write_text(
+        "# time[s] particles leftMesh voidFractionFloored pressureDrop[Pa] wallDEM[s] wallExchange[s]"
+        " wallLocateVoidFraction[s] wallForces[s] wallFluid[s] mappedParticleVolume[m3]\n" + rows + "\n")
+    gs = case / "postProcessing" / "granulationStatistics" / "0"
+    gs.mkdir(parents=True)
+    (gs / "summary").write_text("""averagingWindow ( 0.5 1 );
+compartments 3 ( Bottom Top outside );
+sizeClassEdges 2 ( 0 1 );
+meanParticlesSimulated 1000;
+Bottom { meanNumber 1 ( 700 ); numberFraction 1 ( 0.7 ); collisionRatePerParticle 1 ( 40 );
+         transferRate { Top 1 ( 0.5 ); outside 1 ( 0 ); } }
+Top { meanNumber 1 ( 300 ); numberFraction 1 ( 0.3 ); collisionRatePerParticle 1 ( 10 ); }
+outside { meanNumber 1 ( 0 ); numberFraction 1 ( 0 ); }
+""")
+    (gs / "particleNumber.dat").write_text(
+        "# time [s], particles per compartment and size class: Bottom_c0 Top_c0 outside_c0\n"
+        "0 1000 0 0\n0.5 700 300 0\n1 700 300 0\n")
+
+
+def test_summary_numbers_and_plots(tmp_path):
+    case = tmp_path / "run"
+    write_case(case)
+    r = subprocess.run([sys.executable, "-m", "granutools.report", str(case)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    weight = (400 - 1.2) * 1000 * math.pi / 6 * 0.004**3 * 9.81 / (math.pi / 4 * 0.1**2)
+    assert "mean after 0.5 s): 100.0 Pa" in r.stdout           # rows after the window start only
+    assert f"bed weight over distributor area {weight:.1f} Pa" in r.stdout
+    assert "Bottom: 700 particles (70.0 %), collisions 40.0 /particle/s, psi to Top 0.5 1/s" in r.stdout
+    for png in ("pressureDrop.png", "particlesPerCompartment.png"):
+        assert (case / "postProcessing" / "report" / png).stat().st_size > 1000
+
+
+def test_empty_case_is_an_error(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "granutools.report", str(tmp_path)], capture_output=True, text=True)
+    assert r.returncode == 1 and "no granuFoam or statistics output" in r.stderr
