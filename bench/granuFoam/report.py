@@ -82,7 +82,7 @@ def main(run):
               f"granuFoam {dp:.2f} Pa ({100 * (dp / weight - 1):+.1f} %), "
               f"DPMFoam {dpm_dp:.2f} Pa ({100 * (dpm_dp / weight - 1):+.1f} %)")
 
-    sweep = sorted(glob.glob(os.path.join(run, "accuracy", "*")))
+    sweep = sorted(d for d in glob.glob(os.path.join(run, "accuracy", "*")) if os.path.isdir(d))
     if sweep:
         print("accuracy against cost (tutorial bed, 2000 particles, 0.6 m/s):")
         print(f"  {'case':<24s} {'coupling [s]':>12s} {'cell [mm]':>9s} {'wall [s]':>9s} {'dp error':>9s}")
