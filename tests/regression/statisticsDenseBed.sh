@@ -7,14 +7,8 @@
 # every sample; mean collision energies agree to 1e-6 (the force sums of two
 # decompositions differ in their last digits).
 set -euo pipefail
-command -v granuDEM > /dev/null || { echo "FAIL: granuDEM not found"; exit 1; }
-for ranks in 1 2; do
-    cp -r "$GRANU_PROJECT_DIR/tests/statistics/denseBed" "ranks$ranks"
-    ( cd "ranks$ranks"
-      if [ $ranks = 1 ]; then granuDEM; else mpirun -np 2 granuDEM -parallel; fi > log.granuDEM 2>&1 ) \
-        || { tail -20 "ranks$ranks/log.granuDEM"; echo "FAIL: granuDEM on $ranks rank(s)"; exit 1; }
-done
-grep -q "2 by 1 by 1 MPI processor grid" ranks2/log.liggghts || { echo "FAIL: LIGGGHTS did not run on 2 ranks"; exit 1; }
+. "$GRANU_PROJECT_DIR/tests/statistics/lib/ranks.sh"
+run_on_1_and_2_ranks denseBed
 
 PYTHONPATH="$GRANU_PROJECT_DIR/tests/statistics/lib" python3 - <<'PY'
 from statistics_output import read_dat, Checks

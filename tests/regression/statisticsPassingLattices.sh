@@ -9,14 +9,8 @@
 # every sample; onset energy 0.5 m_red (cos 30 deg)^2 within 1.5e-3 (onset
 # found up to one DEM step late). 1 and 2 ranks write identical files.
 set -euo pipefail
-command -v granuDEM > /dev/null || { echo "FAIL: granuDEM not found"; exit 1; }
-for ranks in 1 2; do
-    cp -r "$GRANU_PROJECT_DIR/tests/statistics/passingLattices" "ranks$ranks"
-    ( cd "ranks$ranks"
-      if [ $ranks = 1 ]; then granuDEM; else mpirun -np 2 granuDEM -parallel; fi > log.granuDEM 2>&1 ) \
-        || { tail -20 "ranks$ranks/log.granuDEM"; echo "FAIL: granuDEM on $ranks rank(s)"; exit 1; }
-done
-grep -q "2 by 1 by 1 MPI processor grid" ranks2/log.liggghts || { echo "FAIL: LIGGGHTS did not run on 2 ranks"; exit 1; }
+. "$GRANU_PROJECT_DIR/tests/statistics/lib/ranks.sh"
+run_on_1_and_2_ranks passingLattices
 
 for f in collisions transfer particleNumber; do
     cmp "ranks1/postProcessing/granulationStatistics/0/$f.dat" "ranks2/postProcessing/granulationStatistics/0/$f.dat" \
