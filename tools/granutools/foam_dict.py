@@ -2,7 +2,8 @@
 summaries, schedules): entries 'key value;', sub-dictionaries, lists
 'N ( ... )' and 'N { v }', nested lists, comments. Values become floats,
 words (str) and Python lists/dicts. Not a full OpenFOAM parser: no macros,
-no #include, no regular-expression keys."""
+no #include, no regular-expression keys. An inline '#eval{ ... }' (as in a
+case's caseParameters) is not evaluated: its value reads as its text."""
 
 import re
 
@@ -16,6 +17,8 @@ class FoamDictError(ValueError):
 def _tokens(text):
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
     text = re.sub(r"//[^\n]*", " ", text)
+    # one quoted token, so that its braces do not open a dictionary
+    text = re.sub(r"#eval\s*\{[^{}\"]*\}", lambda m: '"' + " ".join(m.group(0).split()) + '"', text)
     return TOKEN.findall(text)
 
 
