@@ -35,7 +35,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        reconstructFaceFlux
         (
             phiForces/rAUf
           - pressureGradientWeight*fvc::snGrad(p)*mesh.magSf()

@@ -34,6 +34,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "pimpleControl.H"
 #include "particleFluidCoupling.H"
+#include "reconstructFaceFlux.H"
 #include "particleFluidHeatExchange.H"
 #include "heatBalance.H"
 #include "granulationStatistics.H"

@@ -38,7 +38,7 @@
             p.relax();
 
             U = HbyA
-              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/voidFractionf)/rAUf);
+              + rAU*reconstructFaceFlux((phiForces - pEqn.flux()/voidFractionf)/rAUf);
             U.correctBoundaryConditions();
         }
     }

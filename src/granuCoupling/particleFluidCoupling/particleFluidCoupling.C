@@ -1,5 +1,6 @@
 #include "particleFluidCoupling.H"
 #include "findParticleCell.H"
+#include "reconstructFaceFlux.H"
 #include "interpolation.H"
 #include "fvm.H"
 #include "fvc.H"
@@ -503,7 +504,7 @@ void Foam::particleFluidCoupling::computeForces
     const volVectorField fluxVelocity
     (
         "fluxVelocity",
-        fvc::reconstruct(voidFractionPhi)/voidFraction_
+        reconstructFaceFlux(voidFractionPhi)/voidFraction_
     );
 
     autoPtr<interpolation<vector>> UAt

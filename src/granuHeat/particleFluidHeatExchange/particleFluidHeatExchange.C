@@ -1,4 +1,5 @@
 #include "particleFluidHeatExchange.H"
+#include "reconstructFaceFlux.H"
 #include "fvm.H"
 #include "fvc.H"
 #include "fvMatrices.H"
@@ -163,7 +164,7 @@ void Foam::particleFluidHeatExchange::update
     // The velocity the drag sees: flux velocity of the fluid phase
     const volVectorField fluxVelocity
     (
-        fvc::reconstruct(voidFractionPhi)/voidFraction
+        reconstructFaceFlux(voidFractionPhi)/voidFraction
     );
 
     const scalar rho = coupling_.rho().value();
