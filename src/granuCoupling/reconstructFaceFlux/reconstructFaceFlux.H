@@ -10,16 +10,17 @@ Description
 
     with each cell's tensor inverted and applied cell by cell.
 
-    Why not fvc::reconstruct: in OpenFOAM v1912 it inverts the tensor field
-    in the storage of a reused tmp, and inv(Field<tensor>&, const
-    UList<tensor>&) (tensorField.C) reads and writes it through __restrict__
-    pointers (ListLoopM.H), so the compiler may store the inverse's first
-    row before it has read the rest. Where the tensor is not diagonal
-    (any non-orthogonal or curved cell: the O-grid of granu-bowl-geometry)
-    all but the x components come out wrong, e.g. (-2.6, 4650, 2690) for
-    (-2.6, 2.7, 9.9) m/s2 in a bowl corner cell, and the fluid velocity
+    Why not fvc::reconstruct: in OpenFOAM v1912 it returns
+    inv(surfaceSum(SfHat*Sf)) & surfaceSum(SfHat*ssf), and the inner product
+    of the tensor field with the tmp vector field writes its result into
+    that tmp's own storage, through the __restrict__ pointers of the field
+    loops (ListLoopM.H, FieldM.H): compiled here the x component is stored
+    before y and z are computed from it, so all but the x components come
+    out wrong wherever the tensor is not diagonal (any non-orthogonal or
+    curved cell: the O-grid of granu-bowl-geometry), e.g. (-2.6, 4650, 2690)
+    for (-2.6, 2.7, 9.9) m/s2 in a bowl corner cell; the fluid velocity then
     blows up within a few coupling steps. On a Cartesian box the tensor is
-    diagonal and the fault does not show.
+    diagonal and the fault does not show. Here nothing is computed in place.
 
     Directions a 2-D mesh does not resolve get unity on the diagonal before
     the inverse and zero after, as OpenFOAM's inv does.
