@@ -1,0 +1,93 @@
+"""Top-spray granulator (tutorials/granuFoam/topSprayGranulator, quick variant).
+
+Bed pressure drop: the solver's inlet-outlet pressure difference (logged every
+coupling step) minus the air's own hydrostatic head, time-averaged from
+averagingStart (caseParameters) to the end, against the bed's buoyant weight
+carried by the air. The bowl is a cone: a fluidised layer at height z is held
+by the pressure gradient over the whole cross-section A(z) = pi r(z)^2 there
+(the pressure acting on the sloping wall carries the rest), so the reference
+is sum_i (m_i - rho_f V_i) g / A(z_i) over the particles of each dump in the
+window, not weight over distributor area (which is what granu-report prints
+and which overstates it by the area ratio, 10 to 40 % in this bowl).
+
+Compartments: Bottom + Top + outside equal the particle count at every
+sample, and Bottom (the dense bed) holds more particles than Top on average.
+
+usage: checkTopSprayGranulator.py <run-dir>
+"""
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+from granuChecks import Comparison, read_case_parameters, read_coupling_log, read_dump
+
+G = 9.81
+PRESSURE_TOLERANCE = 0.05
+
+
+def bowl_radius(z, p):
+    """Wall radius at height z of granu-bowl-geometry's bowl."""
+    r0 = 0.5 * p["distributorDiameter"]
+    slope = math.tan(math.radians(p["coneHalfAngle"]))
+    return r0 + slope * np.minimum(z, p["coneHeight"])
+
+
+def carried_weight_over_area(run, p, scaled, start):
+    """Means over the dumps from start of sum_i (rho_p - rho_f) V_i g / A(z_i) and
+    of the same weight over the distributor area [Pa], and the number of dumps."""
+    rho_p, rho_f = scaled["scaledParticleDensity"], scaled["gasDensity"]
+    values, plain = [], []
+    for path in glob.glob(os.path.join(run, "DEM", "post", "dump.*")):
+        suffix = path.rsplit("dump.", 1)[1]
+        try:
+            t = float(suffix)
+        except ValueError:
+            continue                      # dump.settled
+        if t < start:
+            continue
+        d = read_dump(path)
+        V = 4 / 3 * math.pi * d["radius"]**3
+        weight = (rho_p - rho_f) * V * G
+        values.append((weight / (math.pi * bowl_radius(d["z"], p)**2)).sum())
+        plain.append(weight.sum() / (math.pi * bowl_radius(0.0, p)**2))
+    return np.mean(values), np.mean(plain), len(values)
+
+
+if __name__ == "__main__":
+    run = sys.argv[1]
+    p = read_case_parameters(os.path.join(run, "caseParameters"))
+    scaled = read_case_parameters(os.path.join(run, "constant", "scaledSystem"))
+    start = p["averagingStart"]
+    check = Comparison("topSprayGranulator")
+
+    log = read_coupling_log(run)
+    check.condition("ran to endTime", abs(log["time"][-1] - p["endTime"]) < 1e-9)
+    height = p["coneHeight"] + p["freeboardHeight"]
+    window = log["time"] >= start
+    dp = (log["pressureDrop"][window] - scaled["gasDensity"] * G * height).mean()
+    reference, plain, n_dumps = carried_weight_over_area(run, p, scaled, start)
+    print(f"topSprayGranulator: {n_dumps} dumps from {start:g} s; buoyant weight over distributor area "
+          f"{plain:.4g} Pa (not the reference: the cone wall carries part of it)")
+    check.relative(f"time-averaged bed pressure drop from {start:g} s [Pa] vs buoyant weight over local cone area",
+                   dp, reference, PRESSURE_TOLERANCE)
+
+    numbers_path = glob.glob(os.path.join(run, "postProcessing", "granulationStatistics", "*", "particleNumber.dat"))[0]
+    with open(numbers_path) as f:
+        header = [l for l in f if l.startswith("#")][-1]
+    names = header.split(":")[-1].split()
+    data = np.loadtxt(numbers_path, ndmin=2)
+    counts = {n: data[:, 1 + j] for j, n in enumerate(names)}
+    total = sum(counts.values())
+    n_particles = int(p["nParticles"])
+    check.condition(f"particles per compartment add up to {n_particles} at all {len(total)} samples",
+                    bool(np.all(total == n_particles)))
+    late = data[:, 0] >= start
+    bottom = sum(v for k, v in counts.items() if k.startswith("Bottom_"))[late].mean()
+    top = sum(v for k, v in counts.items() if k.startswith("Top_"))[late].mean()
+    print(f"topSprayGranulator: mean from {start:g} s: Bottom {bottom:.0f}, Top {top:.0f} particles")
+    check.condition("Bottom holds more particles than Top", bottom > top)
+    check.finish()
