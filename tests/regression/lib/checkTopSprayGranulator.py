@@ -8,7 +8,13 @@ by the pressure gradient over the whole cross-section A(z) = pi r(z)^2 there
 (the pressure acting on the sloping wall carries the rest), so the reference
 is sum_i (m_i - rho_f V_i) g / A(z_i) over the particles of each dump in the
 window, not weight over distributor area (which is what granu-report prints
-and which overstates it by the area ratio, 10 to 40 % in this bowl).
+and which overstates it by the area ratio, 10 to 40 % in this bowl). The
+cone is also a diffuser: the air slows from Q/A(0) at the distributor to
+Q/A(H) at the outlet and the static pressure rises by up to
+rho_f (u_in^2 - u_out^2) / 2 (Bernoulli, no loss), which the inlet-outlet
+difference does not contain; the reference subtracts it (0.9 Pa, 3 % of the
+bed's, at the design's 80 m3/h; 3.5 Pa at 160 m3/h, where the measured
+drop then lies 1.7 % below the reference and 15 % below without it).
 
 Compartments: Bottom + Top + outside equal the particle count at every
 sample, and Bottom (the dense bed) holds more particles than Top on average.
@@ -69,10 +75,17 @@ if __name__ == "__main__":
     height = p["coneHeight"] + p["freeboardHeight"]
     window = log["time"] >= start
     dp = (log["pressureDrop"][window] - scaled["gasDensity"] * G * height).mean()
-    reference, plain, n_dumps = carried_weight_over_area(run, p, scaled, start)
+    carried, plain, n_dumps = carried_weight_over_area(run, p, scaled, start)
+    flow = p["airFlow"] / 3600
+    u_in = flow / (math.pi * bowl_radius(0.0, p)**2)
+    u_out = flow / (math.pi * bowl_radius(height, p)**2)
+    recovery = 0.5 * scaled["gasDensity"] * (u_in**2 - u_out**2)
+    reference = carried - recovery
+    print(f"topSprayGranulator: buoyant weight over local cone area {carried:.4g} Pa, diffuser pressure "
+          f"recovery {recovery:.3g} Pa (air {u_in:.3g} m/s at the distributor, {u_out:.3g} m/s at the outlet)")
     print(f"topSprayGranulator: {n_dumps} dumps from {start:g} s; buoyant weight over distributor area "
           f"{plain:.4g} Pa (not the reference: the cone wall carries part of it)")
-    check.relative(f"time-averaged bed pressure drop from {start:g} s [Pa] vs buoyant weight over local cone area",
+    check.relative(f"time-averaged bed pressure drop from {start:g} s [Pa] vs weight over local cone area less diffuser recovery",
                    dp, reference, PRESSURE_TOLERANCE)
 
     numbers_path = glob.glob(os.path.join(run, "postProcessing", "granulationStatistics", "*", "particleNumber.dat"))[0]
