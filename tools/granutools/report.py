@@ -51,6 +51,34 @@ def read_columns(path):
     return {n: data[:, i] for i, n in enumerate(header)}
 
 
+def mesh_height(case):
+    """Height of the mesh (z extent of constant/polyMesh/points, ASCII), or
+    None without a readable mesh."""
+    path = os.path.join(case, "constant", "polyMesh", "points")
+    if not os.path.isfile(path):
+        return None
+    z = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("(") and line.endswith(")") and line.count(" ") == 2:
+                try:
+                    z.append(float(line[1:-1].split()[2]))
+                except ValueError:
+                    return None
+    return max(z) - min(z) if z else None
+
+
+def gas_head(case):
+    """rho_g g H of the air column between inlet and outlet [Pa], or 0 when
+    the gas density or the mesh height is unknown."""
+    scaled = os.path.join(case, "constant", "scaledSystem")
+    height = mesh_height(case)
+    if not (os.path.isfile(scaled) and height):
+        return 0.0
+    return foam_dict.read(scaled)["gasDensity"] * GRAVITY * height
+
+
 def bed_weight_over_area(case):
     """(rho_p - rho_g) V g / A of the scaled bed, or None without the inputs."""
     scaled, parameters = os.path.join(case, "constant", "scaledSystem"), os.path.join(case, "caseParameters")
@@ -82,8 +110,12 @@ def report(case, out_dir):
         mean = dp[t > start].mean() if np.any(t > start) else float("nan")
         weight = bed_weight_over_area(case)
         text = f"bed pressure drop (mean after {start:g} s): {mean:.1f} Pa"
+        head = gas_head(case)
+        if head:
+            # the inlet-outlet difference also lifts the air column itself
+            text += f" ({mean - head:.1f} Pa less the gas head {head:.1f} Pa)"
         if weight:
-            text += f"; bed weight over distributor area {weight:.1f} Pa (ratio {mean / weight:.3f})"
+            text += f"; bed weight over distributor area {weight:.1f} Pa (ratio {(mean - head) / weight:.3f})"
         lines.append(text)
         fig, ax = plt.subplots(figsize=(6, 3.5))
         ax.plot(t, dp, lw=0.8, label="granuFoam")

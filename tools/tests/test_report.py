@@ -47,6 +47,22 @@ def test_summary_numbers_and_plots(tmp_path):
         assert (case / "postProcessing" / "report" / png).stat().st_size > 1000
 
 
+def test_gas_head_is_taken_off_the_ratio(tmp_path):
+    """With a mesh, the ratio uses the drop less rho_g g H of its height."""
+    case = tmp_path / "run"
+    write_case(case)
+    mesh = case / "constant" / "polyMesh"
+    mesh.mkdir()
+    (mesh / "points").write_text("FoamFile { version 2.0; format ascii; class vectorField; object points; }\n"
+                                 "3\n(\n(0 0 0)\n(0.1 0 0.25)\n(0 0.1 0.5)\n)\n")
+    r = subprocess.run([sys.executable, "-m", "granutools.report", str(case)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    head = 1.2 * 9.81 * 0.5
+    weight = (400 - 1.2) * 1000 * math.pi / 6 * 0.004**3 * 9.81 / (math.pi / 4 * 0.1**2)
+    assert f"less the gas head {head:.1f} Pa" in r.stdout
+    assert f"ratio {(100 - head) / weight:.3f}" in r.stdout
+
+
 def test_empty_case_is_an_error(tmp_path):
     r = subprocess.run([sys.executable, "-m", "granutools.report", str(tmp_path)], capture_output=True, text=True)
     assert r.returncode == 1 and "no granuFoam or statistics output" in r.stderr
