@@ -17,26 +17,9 @@ fresh_case() {
         && mkdir -p "$dir/DEM/post" && (cd "$dir" && blockMesh > log.blockMesh 2>&1)
 }
 
-# expect_refusal <name> <pattern>...: granuFoam fails, every pattern is in its output
-expect_refusal() {
-    name="$1"; shift
-    (cd "$work/$name" && granuFoam > log.granuFoam 2>&1)
-    rc=$?
-    ok=1
-    [ "$rc" -ne 0 ] || ok=0
-    for pattern in "$@"
-    do
-        grep -q -- "$pattern" "$work/$name/log.granuFoam" || { ok=0; echo "badInput: $name: message lacks '$pattern'"; }
-    done
-    [ ! -e "$work/$name/postProcessing/granuFoam/0/coupling.dat" ] || { ok=0; echo "badInput: $name: left postProcessing output"; }
-    if [ "$ok" -eq 1 ]
-    then
-        echo "badInput: $name: exit $rc, message: $(grep -m1 -A2 'FATAL' "$work/$name/log.granuFoam" | tail -n +2 | tr -s '\n ' ' ' | cut -c1-200) PASS"
-    else
-        echo "badInput: $name: exit $rc FAIL"; failures=$((failures + 1))
-        tail -15 "$work/$name/log.granuFoam"
-    fi
-}
+label=badInput
+leftover=postProcessing/granuFoam/0/coupling.dat
+. "$GRANU_PROJECT_DIR/tests/regression/lib/refusals.sh"
 
 fresh_case rayleigh && sed -i 's/^demTimeStep .*/demTimeStep 2e-5;/; s/^couplingInterval .*/couplingInterval 1e-4;/' "$work/rayleigh/caseParameters"
 expect_refusal rayleigh "DEM timestep 2e-05 s in \"DEM/in.liggghts\"" "Rayleigh time" "couplingProperties"

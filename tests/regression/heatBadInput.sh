@@ -18,26 +18,9 @@ fresh_case() {
         && mkdir -p "$dir/DEM/post" && (cd "$dir" && blockMesh > log.blockMesh 2>&1)
 }
 
-# expect_refusal <name> <pattern>...: granuFoam fails, every pattern is in its output
-expect_refusal() {
-    name="$1"; shift
-    (cd "$work/$name" && granuFoam > log.granuFoam 2>&1)
-    rc=$?
-    ok=1
-    [ "$rc" -ne 0 ] || ok=0
-    for pattern in "$@"
-    do
-        grep -q -- "$pattern" "$work/$name/log.granuFoam" || { ok=0; echo "heatBadInput: $name: message lacks '$pattern'"; }
-    done
-    [ ! -e "$work/$name/postProcessing/granuHeat" ] || { ok=0; echo "heatBadInput: $name: left postProcessing/granuHeat"; }
-    if [ "$ok" -eq 1 ]
-    then
-        echo "heatBadInput: $name: exit $rc, message: $(grep -m1 -A3 'FATAL' "$work/$name/log.granuFoam" | tail -n +2 | tr -s '\n ' ' ' | cut -c1-220) PASS"
-    else
-        echo "heatBadInput: $name: exit $rc FAIL"; failures=$((failures + 1))
-        tail -15 "$work/$name/log.granuFoam"
-    fi
-}
+label=heatBadInput
+leftover=postProcessing/granuHeat
+. "$GRANU_PROJECT_DIR/tests/regression/lib/refusals.sh"
 
 props=constant/heatTransferProperties
 
