@@ -38,6 +38,7 @@ Description
 #include "particleFluidHeatExchange.H"
 #include "heatBalance.H"
 #include "granulationStatistics.H"
+#include "restartPoint.H"
 
 int main(int argc, char *argv[])
 {
@@ -48,6 +49,10 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+
+    // A run killed during a write resumes from the write before
+    restartPoint::setAsideIncompleteWrites(args);
+
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
@@ -55,10 +60,16 @@ int main(int argc, char *argv[])
     #include "createHeatFields.H"
     #include "createGranulationStatistics.H"
     #include "initContinuityErrs.H"
+    scalar continuityError = 0;
 
-    // Fluid forces for the first DEM interval, void fraction at start
+    // Void fraction at start (the face flux of the fluid phase needs it),
+    // then the fluid forces for the first DEM interval
     coupling.exchange(U, p, nu, voidFractionPhi);
     #include "updateVoidFractionFlux.H"
+    #include "exchangeWithWrittenState.H"
+    // Keep the void fraction's old time from now on: the exchange changes
+    // it after the time step starts, before ddt(eps) is taken
+    voidFraction.oldTime();
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -89,10 +100,34 @@ int main(int argc, char *argv[])
         #include "TEqn.H"
 
         coupling.write(p);
-        runTime.write();
-        if (statistics && runTime.writeTime())
+
+        const string stop(coupling.watchdogCheck(continuityError));
+        if (!stop.empty())
         {
-            statistics->write();
+            // The state as it is, for inspection; not a restart point
+            runTime.writeNow();
+            if (statistics)
+            {
+                statistics->write();
+            }
+            coupling.writeRestartPoint(false);
+            FatalErrorInFunction
+                << "Watchdog: " << stop.c_str() << nl
+                << "    at t = " << runTime.timeName() << " s; the state is"
+                << " written to " << runTime.timeName() << "/ for inspection"
+                << " (not a restart point: a restart resumes from the last"
+                << " complete write)" << exit(FatalError);
+        }
+
+        runTime.write();
+        if (runTime.writeTime())
+        {
+            if (statistics)
+            {
+                statistics->write();
+            }
+            coupling.writeRestartPoint();
+            #include "exchangeWithWrittenState.H"
         }
 
         runTime.printExecutionTime(Info);

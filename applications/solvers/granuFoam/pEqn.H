@@ -46,4 +46,4 @@
     voidFractionPhi = voidFractionf*phi;
 }
 
-#include "continuityErrs.H"
+#include "voidFractionContinuityErrs.H"

@@ -1,4 +1,5 @@
 #include "particleFluidCoupling.H"
+#include "restartPoint.H"
 #include "findParticleCell.H"
 #include "reconstructFaceFlux.H"
 #include "interpolation.H"
@@ -109,7 +110,19 @@ Foam::particleFluidCoupling::particleFluidCoupling
     ),
     rho_(readDensity(mesh, properties_)),
     g_(g),
-    exchange_(demExchange::New(properties_, propertiesFile_)),
+    restartPointAtStart_(restartPoint::atStart(mesh.time())),
+    exchange_
+    (
+        demExchange::New
+        (
+            properties_,
+            propertiesFile_,
+            restartPointAtStart_.getOrDefault<fileName>
+            (
+                "demRestart", fileName::null
+            )
+        )
+    ),
     // Plane tests: exact for convex cells with planar faces (block meshes),
     // several times cheaper than the default tet decomposition
     search_(mesh, polyMesh::FACE_PLANES),
@@ -154,8 +167,13 @@ Foam::particleFluidCoupling::particleFluidCoupling
         zeroGradientFvPatchVectorField::typeName
     ),
     nDemSteps_(0),
-    nLeftMesh_(0),
-    nFloored_(0),
+    nLeftMesh_(restartPointAtStart_.getOrDefault<label>("particlesLeftMesh", 0)),
+    nParticlesAtStart_
+    (
+        restartPointAtStart_.getOrDefault<label>("particlesAtStart", -1)
+    ),
+    watchdog_(properties_, propertiesFile_),
+    nFloored_(restartPointAtStart_.getOrDefault<label>("voidFractionFloored", 0)),
     nChecked_(0),
     mappedParticleVolume_(0),
     pressureDropPatches_
@@ -604,6 +622,10 @@ void Foam::particleFluidCoupling::exchange
 {
     startPhase();
     exchange_->receive(particles_);
+    if (nParticlesAtStart_ < 0)
+    {
+        nParticlesAtStart_ = particles_.size();
+    }
     endPhase(exchangeTime);
 
     startPhase();
@@ -685,8 +707,6 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
 
     if (runTime.writeTime())
     {
-        exchange_->write(runTime.timeName());
-
         const scalar wall = std::chrono::duration<double>
         (
             std::chrono::steady_clock::now() - runStart_
@@ -701,4 +721,29 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
             << nLeftMesh_ << " left the mesh, pressure drop " << dp
             << " Pa" << endl;
     }
+}
+
+
+void Foam::particleFluidCoupling::writeRestartPoint(const bool markComplete)
+{
+    const Time& runTime = mesh_.time();
+    dictionary entries;
+    entries.add("demRestart", exchange_->write(runTime.timeName()));
+    entries.add("particlesAtStart", nParticlesAtStart_);
+    entries.add("particlesLeftMesh", nLeftMesh_);
+    entries.add("voidFractionFloored", nFloored_);
+    if (markComplete)
+    {
+        restartPoint::mark(runTime, entries);
+    }
+}
+
+
+Foam::string
+Foam::particleFluidCoupling::watchdogCheck(const scalar continuityError) const
+{
+    return watchdog_.check
+    (
+        mesh_, particles_, continuityError, nLeftMesh_, nParticlesAtStart_
+    );
 }

@@ -35,6 +35,7 @@ Description
 #define particleFluidCoupling_H
 
 #include "demExchange.H"
+#include "runWatchdog.H"
 #include "voidFractionModel.H"
 #include "dragModel.H"
 #include "meshSearch.H"
@@ -85,6 +86,9 @@ private:
 
     const dimensionedVector g_;
 
+    //- The restart point the run starts from (empty: a fresh start)
+    const dictionary restartPointAtStart_;
+
     autoPtr<demExchange> exchange_;
 
     meshSearch search_;
@@ -110,6 +114,12 @@ private:
     label nDemSteps_;
 
     label nLeftMesh_;
+
+    //- Particles at the first exchange of the run (or of the run that
+    //  wrote the restart point it resumed from)
+    label nParticlesAtStart_;
+
+    const runWatchdog watchdog_;
 
     label nFloored_;
 
@@ -223,8 +233,19 @@ public:
     //- Stop timing: add the elapsed time to phase p
     void endPhase(const phase p);
 
-    //- Log line; DEM restart/dump and progress report at write times
+    //- Log line; progress report at write times
     void write(const volScalarField& p);
+
+    //- At a write time, after the fields and the statistics: the DEM
+    //  restart and dump, then the restart-point marker (src/granuCoupling
+    //  /restartPoint); markComplete false for a state written only for
+    //  inspection (a run stopped by the watchdog)
+    void writeRestartPoint(const bool markComplete = true);
+
+    //- What stops the run, if anything (the watchdog's checks on the
+    //  particles of the last exchange, the fields and the given
+    //  continuity error); empty to go on (collective)
+    string watchdogCheck(const scalar continuityError) const;
 };
 
 } // End namespace Foam

@@ -169,6 +169,100 @@ void Foam::granulationStatistics::attach
             )
         );
     }
+
+    // A run resumed from a restart point goes on with its sums (the
+    // per-particle state came back with the DEM restart)
+    const fileName state(stateFile());
+    if (isFile(state))
+    {
+        restoreState(state);
+    }
+}
+
+
+Foam::fileName Foam::granulationStatistics::stateFile() const
+{
+    return runTime_.timePath()/"uniform"/"granulationStatistics";
+}
+
+
+void Foam::granulationStatistics::writeState() const
+{
+    dictionary state;
+    state.add("time0", time0_);
+    state.add("step0", step0_);
+    state.add("windowEnd", windowEnd_);
+    state.add("stepsSinceSample", stepsSinceSample_);
+    state.add("intervalOccupancy", intervalOccupancy_);
+    state.add("windowOccupancy", windowOccupancy_);
+    dictionary& modelStates = state.subDictOrAdd("models");
+    forAll(models_, m)
+    {
+        modelStates.add(modelsDict_.toc()[m], models_[m].state());
+    }
+
+    const fileName file(stateFile());
+    mkDir(file.path());
+    const fileName tmp(file + ".tmp");
+    {
+        OFstream os(tmp);
+        // 17 digits: every double reads back exactly
+        os.precision(17);
+        os  << "// Granulation statistics accumulators of this rank at "
+            << runTime_.timeName() << " s, for resuming the run" << nl;
+        state.write(os, false);
+    }
+    Foam::mv(tmp, file);
+}
+
+
+void Foam::granulationStatistics::restoreState(const fileName& file)
+{
+    IFstream is(file);
+    const dictionary state(is);
+
+    const auto restoreList = [&](const word& key, scalarList& values)
+    {
+        const scalarList saved(state.get<scalarList>(key));
+        if (saved.size() != values.size())
+        {
+            FatalIOErrorInFunction(state)
+                << "Entry " << key << " in " << file << " has "
+                << saved.size() << " values, the settings in " << dictFile_
+                << " give " << values.size() << ": the compartments or size"
+                << " classes changed since the run that wrote it"
+                << exit(FatalIOError);
+        }
+        values = saved;
+    };
+    restoreList("intervalOccupancy", intervalOccupancy_);
+    restoreList("windowOccupancy", windowOccupancy_);
+
+    time0_ = state.get<scalar>("time0");
+    step0_ = state.get<scalar>("step0");
+    windowEnd_ = state.get<scalar>("windowEnd");
+    stepsSinceSample_ = state.get<label>("stepsSinceSample");
+    time_ = time0_ + (lastStep_ - step0_)*dem_->update->dt;
+    intervalStart_ = time_;
+    // The start was sampled by the run that began at time0
+    startSampled_ = true;
+
+    const dictionary& modelStates = state.subDict("models");
+    forAll(models_, m)
+    {
+        const word name(modelsDict_.toc()[m]);
+        if (!modelStates.found(name))
+        {
+            FatalIOErrorInFunction(modelStates)
+                << "No saved state of model " << name << " in " << file
+                << ": it was not on in the run that wrote it"
+                << exit(FatalIOError);
+        }
+        models_[m].restore(modelStates.subDict(name), file);
+    }
+
+    Info<< "Granulation statistics: resumed from " << file << " (started at "
+        << time0_ << " s)" << endl;
 }
 
 
@@ -456,6 +550,7 @@ void Foam::granulationStatistics::write()
     }
     intervalStart_ = time_;
     writeSummary();
+    writeState();
 }
 
 

@@ -175,6 +175,17 @@ class granulationStatistics
 
         void writeSummary() const;
 
+        //- This rank's restart point file for the current time:
+        //  <time>/uniform/granulationStatistics (processorN/ in parallel)
+        fileName stateFile() const;
+
+        //- Save the accumulators (rank-local, full precision; complete or
+        //  absent: written aside, then renamed)
+        void writeState() const;
+
+        //- Restore them when the run resumes from a restart point
+        void restoreState(const fileName& file);
+
 
 public:
 

@@ -9,7 +9,8 @@ namespace Foam
 Foam::autoPtr<Foam::demExchange> Foam::demExchange::New
 (
     const dictionary& dict,
-    const fileName& dictFile
+    const fileName& dictFile,
+    const fileName& restartFile
 )
 {
     const word exchangeType
@@ -31,5 +32,5 @@ Foam::autoPtr<Foam::demExchange> Foam::demExchange::New
             << exit(FatalIOError);
     }
 
-    return cstrIter()(dict, dictFile);
+    return cstrIter()(dict, dictFile, restartFile);
 }

@@ -57,8 +57,12 @@ public:
         autoPtr,
         demExchange,
         dictionary,
-        (const dictionary& dict, const fileName& dictFile),
-        (dict, dictFile)
+        (
+            const dictionary& dict,
+            const fileName& dictFile,
+            const fileName& restartFile
+        ),
+        (dict, dictFile, restartFile)
     );
 
     demExchange() = default;
@@ -66,11 +70,14 @@ public:
     demExchange(const demExchange&) = delete;
     void operator=(const demExchange&) = delete;
 
-    //- Select from "exchange" in dict (read from dictFile, for messages)
+    //- Select from "exchange" in dict (read from dictFile, for messages);
+    //  restartFile: the DEM restart file to resume from, empty to start
+    //  the case's DEM afresh
     static autoPtr<demExchange> New
     (
         const dictionary& dict,
-        const fileName& dictFile
+        const fileName& dictFile,
+        const fileName& restartFile = fileName::null
     );
 
     virtual ~demExchange() = default;
@@ -100,8 +107,9 @@ public:
     //- Delete the particles with these DEM tags (same list on all ranks)
     virtual void remove(const labelUList& tags) = 0;
 
-    //- Write DEM restart and particle dump for this output time
-    virtual void write(const word& timeName) = 0;
+    //- Write the DEM restart and the particle dump of this output time,
+    //  each complete or absent; returns the restart file's name
+    virtual fileName write(const word& timeName) = 0;
 
     //- The LIGGGHTS instance itself, for components that run inside its
     //  step loop (granulation statistics) or exchange more (heat)

@@ -60,6 +60,35 @@ void Foam::demExchanges::liggghtsGlobalArrays::checkScript() const
 }
 
 
+void Foam::demExchanges::liggghtsGlobalArrays::setUp()
+{
+    if (!setUp_)
+    {
+        // The coupling fixes register their exchanged properties during
+        // the set-up of a run: without it the first exchange finds no data.
+        command("run 0");
+        setUp_ = true;
+    }
+}
+
+
+void Foam::demExchanges::liggghtsGlobalArrays::writeAtomically
+(
+    const std::string& writeCommand,
+    const fileName& name,
+    const std::string& arguments
+)
+{
+    const fileName tmp(name + ".tmp");
+    command(writeCommand + " " + tmp + " " + arguments);
+    // The master wrote and closed the file; the others only sent data
+    if (Pstream::master())
+    {
+        Foam::mv(tmp, name);
+    }
+}
+
+
 void Foam::demExchanges::liggghtsGlobalArrays::freeArrays()
 {
     double*** arrays[] =
@@ -99,15 +128,22 @@ void Foam::demExchanges::liggghtsGlobalArrays::resizeArrays(const label maxTag)
 Foam::demExchanges::liggghtsGlobalArrays::liggghtsGlobalArrays
 (
     const dictionary& dict,
-    const fileName& dictFile
+    const fileName& dictFile,
+    const fileName& restartFile
 )
 :
     demComm_(MPI_COMM_NULL),
     startedMpi_(false),
     lmp_(nullptr),
     outputDir_(dict.getOrDefault<fileName>("demOutputDir", "DEM/post")),
-    script_(dict.get<fileName>("demScript")),
+    script_
+    (
+        restartFile.empty()
+      ? dict.get<fileName>("demScript")
+      : dict.getOrDefault<fileName>("demRestartScript", fileName::null)
+    ),
     needsSetup_(true),
+    setUp_(false),
     arraySize_(0),
     position_(nullptr),
     velocity_(nullptr),
@@ -116,11 +152,27 @@ Foam::demExchanges::liggghtsGlobalArrays::liggghtsGlobalArrays
     fluidVelocity_(nullptr),
     explicitForce_(nullptr)
 {
+    const word scriptKey(restartFile.empty() ? "demScript" : "demRestartScript");
+    if (script_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Resuming from the DEM restart file " << restartFile
+            << " needs key demRestartScript in " << dictFile << ": a LIGGGHTS"
+            << " script that begins with 'read_restart ${restartFile}' and"
+            << " defines the fixes of " << dict.get<fileName>("demScript")
+            << " without creating particles" << exit(FatalIOError);
+    }
     if (!isFile(script_))
     {
         FatalIOErrorInFunction(dict)
-            << "DEM script " << script_ << " (key demScript in " << dictFile
-            << ") does not exist" << exit(FatalIOError);
+            << "DEM script " << script_ << " (key " << scriptKey << " in "
+            << dictFile << ") does not exist" << exit(FatalIOError);
+    }
+    if (!restartFile.empty() && !isFile(restartFile))
+    {
+        FatalErrorInFunction
+            << "The DEM restart file " << restartFile << " to resume from"
+            << " does not exist" << exit(FatalError);
     }
 
     // A serial OpenFOAM run does not start MPI; LIGGGHTS needs it.
@@ -179,13 +231,15 @@ Foam::demExchanges::liggghtsGlobalArrays::liggghtsGlobalArrays
             command(line.str());
         }
     }
+    if (!restartFile.empty())
+    {
+        Info<< "Resuming the DEM from " << restartFile << " with "
+            << script_ << endl;
+        command("variable restartFile string " + restartFile);
+    }
 
     lmp_->input->file(script_.c_str());
     checkScript();
-
-    // The coupling fixes register their exchanged properties during the
-    // set-up of a run: without it the first exchange finds no data.
-    command("run 0");
 
     if (Pstream::master())
     {
@@ -253,6 +307,7 @@ Foam::demExchanges::liggghtsGlobalArrays::smallestRayleighTime() const
 
 void Foam::demExchanges::liggghtsGlobalArrays::run(const label nSteps)
 {
+    setUp();
     std::ostringstream line;
     line<< "run " << nSteps;
     if (!needsSetup_)
@@ -267,6 +322,7 @@ void Foam::demExchanges::liggghtsGlobalArrays::run(const label nSteps)
 
 void Foam::demExchanges::liggghtsGlobalArrays::receive(demParticles& particles)
 {
+    setUp();
     const label maxTag = liggghts_get_maxtag(lmp_);
     resizeArrays(max(maxTag, 1));
 
@@ -390,12 +446,32 @@ void Foam::demExchanges::liggghtsGlobalArrays::remove(const labelUList& tags)
 }
 
 
-void Foam::demExchanges::liggghtsGlobalArrays::write(const word& timeName)
+Foam::fileName
+Foam::demExchanges::liggghtsGlobalArrays::write(const word& timeName)
 {
-    command("write_restart " + outputDir_/"restart." + timeName);
-    command
+    const fileName restart(outputDir_/"restart." + timeName);
+    writeAtomically("write_restart", restart);
+
+    // Per-particle properties of the granulation statistics and the heat
+    // coupling, when present, for viewing (granu-paraview)
+    std::string columns("id type x y z vx vy vz radius");
+    // Full precision (17 digits): a resumed run is compared with these
+    std::string format("%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g");
+    for (const char* property : {"Temp", "granuCompartment", "granuSprayTime"})
+    {
+        if (lmp_->modify->find_fix(property) >= 0)
+        {
+            columns += std::string(" f_") + property;
+            format += " %.17g";
+        }
+    }
+    writeAtomically
     (
-        "write_dump all custom " + outputDir_/"dump." + timeName
-      + " id type x y z vx vy vz radius"
+        "write_dump all custom", outputDir_/"dump." + timeName,
+        columns + " modify format \"" + format + "\""
     );
+    // A resumed run sets the DEM up at this point: so does this one, so
+    // that both go on from the same state (neighbour lists, atom order)
+    needsSetup_ = true;
+    return restart;
 }

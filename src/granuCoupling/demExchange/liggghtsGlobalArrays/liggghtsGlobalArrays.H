@@ -24,6 +24,13 @@ Description
         demVariables  { name value; }    // "variable name index value"
                                          // set before the script is read
         demOutputDir  DEM/post;          // restart and dump files
+        demRestartScript DEM/in.restart; // LIGGGHTS input for resuming from
+                                         // a restart point: it must start
+                                         // with read_restart ${restartFile}
+                                         // (set by granuFoam) and define
+                                         // the same fixes (same IDs) as
+                                         // demScript, without creating
+                                         // particles
 
 \*---------------------------------------------------------------------------*/
 
@@ -61,8 +68,12 @@ class liggghtsGlobalArrays
     //- Script name, for messages
     fileName script_;
 
-    //- Next "run" must set up the DEM again (first run, after deletion)
+    //- Next "run" must set up the DEM again (first run, after deletion,
+    //  after a restart point: so that a resumed run repeats it exactly)
     bool needsSetup_;
+
+    //- The coupling fixes have registered their data ("run 0" done)
+    bool setUp_;
 
     //- Dense [maxTag][width] arrays allocated by LIGGGHTS
     label arraySize_;
@@ -84,11 +95,30 @@ class liggghtsGlobalArrays
     //- Refuse scripts without the coupling fixes or the array map
     void checkScript() const;
 
+    //- "run 0" before the first exchange: the coupling fixes register
+    //  their data then. Not earlier, so that fixes other components add
+    //  (granulation statistics) still receive their restart data.
+    void setUp();
+
+    //- Write with a LIGGGHTS command ("command name.tmp arguments"), then
+    //  rename name.tmp to name
+    void writeAtomically
+    (
+        const std::string& command,
+        const fileName& name,
+        const std::string& arguments = ""
+    );
+
 public:
 
     TypeName("liggghtsGlobalArrays");
 
-    liggghtsGlobalArrays(const dictionary& dict, const fileName& dictFile);
+    liggghtsGlobalArrays
+    (
+        const dictionary& dict,
+        const fileName& dictFile,
+        const fileName& restartFile
+    );
 
     ~liggghtsGlobalArrays();
 
@@ -98,7 +128,7 @@ public:
     void receive(demParticles& particles);
     void send(const demParticles& particles, const particleForces& forces);
     void remove(const labelUList& tags);
-    void write(const word& timeName);
+    fileName write(const word& timeName);
 
     //- The LIGGGHTS instance, for exchanges sharing it (src/granuHeat)
     LAMMPS_NS::LAMMPS& engine() const

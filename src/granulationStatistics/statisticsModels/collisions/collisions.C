@@ -33,7 +33,11 @@ Foam::statisticsModels::collisions::collisions
     count_(nCompartments_*nPairs_),
     energy_(nCompartments_*nPairs_),
     involvement_(nCompartments_*nClasses_)
-{}
+{
+    persist("count", count_);
+    persist("energy", energy_);
+    persist("involvement", involvement_);
+}
 
 
 Foam::label Foam::statisticsModels::collisions::pair(label i, label j) const

@@ -22,6 +22,8 @@ Foam::statisticsModels::compartmentTransfer::compartmentTransfer
     nCompartments_(owner.nCompartments() + 1),
     crossings_(nCompartments_*nCompartments_*owner.classes().size())
 {
+    persist("crossings", crossings_);
+
     const wordList names(owner.compartmentNames());
     for (label from = 0; from < nCompartments_; ++from)
     {

@@ -33,6 +33,10 @@ Foam::statisticsModels::particleHeating::particleHeating
     rate_(temperature_.size()),
     samples_(temperature_.size())
 {
+    persist("temperature", temperature_);
+    persist("rate", rate_);
+    persist("samples", samples_);
+
     LAMMPS_NS::LAMMPS& dem = owner.dem();
     if
     (

@@ -21,7 +21,10 @@ Foam::statisticsModels::particleSpeed::particleSpeed
     statisticsModel(owner),
     speed_((owner.nCompartments() + 1)*owner.classes().size()),
     samples_(speed_.size())
-{}
+{
+    persist("speed", speed_);
+    persist("samples", samples_);
+}
 
 
 void Foam::statisticsModels::particleSpeed::step(const demStep& s)

@@ -34,6 +34,9 @@ Foam::statisticsModels::sprayResidence::sprayResidence
     sprayed_(nCompartments_),
     present_(nCompartments_)
 {
+    persist("sprayed", sprayed_);
+    persist("present", present_);
+
     const dictionary& zonesDict = dict.subDict("zones");
     for (const entry& e : zonesDict)
     {

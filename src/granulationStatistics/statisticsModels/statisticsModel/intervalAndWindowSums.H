@@ -58,6 +58,18 @@ public:
     {
         interval_ = 0;
     }
+
+    //- Restore both sums (a resumed run); false if the sizes differ
+    bool restore(const scalarList& interval, const scalarList& window)
+    {
+        if (interval.size() != size() || window.size() != size())
+        {
+            return false;
+        }
+        interval_ = interval;
+        window_ = window;
+        return true;
+    }
 };
 
 } // End namespace Foam

@@ -27,7 +27,10 @@ SourceFiles
 #define statisticsModel_H
 
 #include "demStep.H"
+#include "intervalAndWindowSums.H"
 #include "dictionary.H"
+#include "DynamicList.H"
+#include <utility>
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 
@@ -38,9 +41,19 @@ class granulationStatistics;
 
 class statisticsModel
 {
+    //- The accumulators a resumed run restores, by name
+    DynamicList<std::pair<word, intervalAndWindowSums*>> persistent_;
+
 protected:
 
     const granulationStatistics& owner_;
+
+    //- Register an accumulator (a member of the model) to be saved at
+    //  every write and restored when a run resumes
+    void persist(const word& name, intervalAndWindowSums& sums)
+    {
+        persistent_.append({name, &sums});
+    }
 
 public:
 
@@ -79,6 +92,12 @@ public:
     //- Add the averages over the averaging window to the summary
     //  (collective)
     virtual void summarise(dictionary& summary) const = 0;
+
+    //- The registered accumulators (rank-local), for a restart point
+    dictionary state() const;
+
+    //- Restore them from a restart point (file: for messages)
+    void restore(const dictionary& state, const fileName& file);
 };
 
 } // End namespace Foam

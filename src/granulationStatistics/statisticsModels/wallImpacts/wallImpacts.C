@@ -34,6 +34,9 @@ Foam::statisticsModels::wallImpacts::wallImpacts
     count_((owner.nCompartments() + 1)*owner.classes().size()),
     energy_(count_.size())
 {
+    persist("count", count_);
+    persist("energy", energy_);
+
     LAMMPS_NS::LAMMPS& dem = owner.dem();
     for (const word& wall : walls_)
     {
