@@ -62,6 +62,8 @@ expect_refusal leavingFatal "1 particle(s) left the mesh" "particlesLeavingMesh 
 cp -r "$work/leavingFatal" "$work/leavingRemove" && rm -f "$work/leavingRemove/log.granuFoam"
 sed -i 's/^set             atom 1 diameter.*/&\ncreate_atoms    1 single ${xc} ${xc} 0.01 units box\nset             atom 2 diameter ${dp} density ${rhop}/' "$work/leavingRemove/DEM/in.liggghts"
 sed -i 's/^particlesLeavingMesh .*/particlesLeavingMesh remove;/' "$work/leavingRemove/constant/couplingProperties"
+# half the particles leave: above the watchdog's default maxLostFraction
+echo "watchdog { maxLostFraction 0.6; }" >> "$work/leavingRemove/constant/couplingProperties"
 sed -i 's/^endTime .*/endTime 0.001;/' "$work/leavingRemove/caseParameters"
 sed -i '/^variable        zp/d; /^variable        vz/d; /^fix             history/d' "$work/leavingRemove/DEM/in.liggghts"
 (cd "$work/leavingRemove" && granuFoam > log.granuFoam 2>&1)

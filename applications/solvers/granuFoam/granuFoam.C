@@ -89,10 +89,12 @@ int main(int argc, char *argv[])
         while (pimple.loop())
         {
             #include "UEqn.H"
+            #include "watchdog.H"
 
             while (pimple.correct())
             {
                 #include "pEqn.H"
+                #include "watchdog.H"
             }
         }
         coupling.endPhase(particleFluidCoupling::fluidTime);
@@ -100,24 +102,6 @@ int main(int argc, char *argv[])
         #include "TEqn.H"
 
         coupling.write(p);
-
-        const string stop(coupling.watchdogCheck(continuityError));
-        if (!stop.empty())
-        {
-            // The state as it is, for inspection; not a restart point
-            runTime.writeNow();
-            if (statistics)
-            {
-                statistics->write();
-            }
-            coupling.writeRestartPoint(false);
-            FatalErrorInFunction
-                << "Watchdog: " << stop.c_str() << nl
-                << "    at t = " << runTime.timeName() << " s; the state is"
-                << " written to " << runTime.timeName() << "/ for inspection"
-                << " (not a restart point: a restart resumes from the last"
-                << " complete write)" << exit(FatalError);
-        }
 
         runTime.write();
         if (runTime.writeTime())
