@@ -84,7 +84,7 @@ int main()
     const auto naiveMs = millisecondsPerCall([&] { naive.setZero(); naiveRate(grid, kernel, state, naive, births); }, 2.0);
     const double difference = (tableRate.values() - naive.values()).cwiseAbs().maxCoeff() / naive.values().cwiseAbs().maxCoeff();
 
-    std::printf("aggregation, 512 bins, one compartment, %zu pairs in the table\n", table.pairCount(0));
+    std::printf("aggregation, 512 bins, one compartment, %zu ordered pairs in %zu groups of equal destination\n", table.pairCount(0), table.groupCount(0));
     std::printf("  building the pair table:      %8.3f ms (once per schedule update)\n", buildMs);
     std::printf("                                 wall ms   cpu ms\n");
     std::printf("  pair table, one evaluation:   %8.3f %8.3f   (target <= 0.25 ms)\n", tableMs.first, tableMs.second);

@@ -1,70 +1,107 @@
 #include "mechanisms/aggregation/Aggregation.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
 namespace pbm {
 
 Aggregation::Aggregation(const Grid& grid, int compartmentCount, const AggregationKernel& kernel)
     : grid_(&grid), tables_(compartmentCount), births_(grid)
 {
     const int n = grid.binCount();
-    for (int b = 0; b < n; ++b) pivots_.push_back({grid.solid(b), grid.liquid(b), grid.gas(b)});
+    if (n > std::numeric_limits<std::uint16_t>::max() + 1)
+        throw std::invalid_argument("aggregation: more than 65536 bins per compartment (the pair table would not fit in memory)");
+    // The aggregate's cell in each coordinate depends only on the two pivots of
+    // that coordinate: one small table per axis.
+    std::vector<std::vector<int>> axisCell(3);
+    for (int d = 0; d < 3; ++d) {
+        const Axis& axis = grid.axis(static_cast<Coordinate>(d));
+        for (int i = 0; i < axis.size(); ++i)
+            for (int j = 0; j < axis.size(); ++j) axisCell[d].push_back(axis.cellOf(axis.pivot(i) + axis.pivot(j)));
+    }
+    auto destination = [&](int a, int b) {
+        const auto x = grid.indices(a), y = grid.indices(b);
+        int cell[3];
+        for (int d = 0; d < 3; ++d) {
+            cell[d] = axisCell[d][x[d] * grid.axis(static_cast<Coordinate>(d)).size() + y[d]];
+            if (cell[d] < 0) return births_.beyondGrid();
+        }
+        return grid.index(cell[0], cell[1], cell[2]);
+    };
+    // Partners of every bin grouped by destination (the same for all
+    // compartments): a counting sort on the cell, stable in b.
+    std::vector<std::vector<int>> byCell(n);
+    std::vector<int> cellOf(n), start(n + 2);
+    for (int a = 0; a < n; ++a) {
+        std::fill(start.begin(), start.end(), 0);
+        for (int b = 0; b < n; ++b) ++start[(cellOf[b] = destination(a, b)) + 1];
+        for (int cell = 0; cell <= n; ++cell) start[cell + 1] += start[cell];
+        byCell[a].resize(n);
+        for (int b = 0; b < n; ++b) byCell[a][start[cellOf[b]]++] = b;
+    }
+    std::vector<double> beta(static_cast<std::size_t>(n) * n);
     for (int c = 0; c < compartmentCount; ++c) {
+        for (int a = 0; a < n; ++a)
+            for (int b = a; b < n; ++b) beta[a * n + b] = beta[b * n + a] = kernel.value(c, a, b);
         PairTable& t = tables_[c];
-        t.rowStart.assign(n + 1, 0);
         for (int a = 0; a < n; ++a) {
-            t.rowStart[a] = static_cast<int>(t.pairs.size());
-            for (int b = a; b < n; ++b) {
-                const double beta = kernel.value(c, a, b);
-                if (beta == 0.0) continue;
-                const int i = grid.axis(Solid).cellOf(grid.solid(a) + grid.solid(b));
-                const int j = grid.axis(Liquid).cellOf(grid.liquid(a) + grid.liquid(b));
-                const int k = grid.axis(Gas).cellOf(grid.gas(a) + grid.gas(b));
-                t.pairs.push_back({b, i < 0 || j < 0 || k < 0 ? births_.beyondGrid() : grid.index(i, j, k),
-                                   a == b ? 0.5 * beta : beta});
+            t.rowGroups.push_back(static_cast<int>(t.groupCell.size()));
+            t.rowPairs.push_back(static_cast<int>(t.partner.size()));
+            for (const int b : byCell[a]) {
+                const int cell = destination(a, b);
+                const double value = beta[a * n + b];
+                if (value == 0.0) continue; // dry pairs below LC_min
+                if (static_cast<int>(t.groupCell.size()) == t.rowGroups[a] || t.groupCell.back() != cell) {
+                    t.groupCell.push_back(cell);
+                    t.groupSize.push_back(0);
+                }
+                ++t.groupSize.back();
+                t.partner.push_back(static_cast<std::uint16_t>(b));
+                t.kernel.push_back(value);
             }
         }
-        t.rowStart[n] = static_cast<int>(t.pairs.size());
+        t.rowGroups.push_back(static_cast<int>(t.groupCell.size()));
+        t.rowPairs.push_back(static_cast<int>(t.partner.size()));
     }
 }
 
 void Aggregation::addRate(const PopulationState& state, PopulationState& rate) const
 {
-    const int bins = grid_->binCount();
-    const Point* x = pivots_.data();
+    const Grid& grid = *grid_;
     for (int c = 0; c < state.compartmentCount(); ++c) {
         const PairTable& t = tables_[c];
         const double* number = state.number(c).data();
         double* numberRate = rate.number(c).data();
-        const Pair* pairs = t.pairs.data();
         births_.clear();
-        for (int a = 0; a < bins; ++a) {
+        for (int a = 0; a < grid.binCount(); ++a) {
             const double na = number[a];
             if (na == 0.0) continue;
-            const Point xa = x[a];
-            double lossA = 0.0;
-            // Neighbouring partners often send their aggregates to the same
-            // cell: sum those in registers and add them to the cell once.
-            int cell = -1;
-            double n = 0.0, s = 0.0, l = 0.0, g = 0.0;
-            for (int p = t.rowStart[a]; p < t.rowStart[a + 1]; ++p) {
-                const Pair pair = pairs[p];
-                const int b = pair.partner;
-                // Aggregation events per unit time between bins a and b: each
-                // removes one granule from a and one from b and forms one.
-                const double events = pair.eventRate * na * number[b];
-                lossA += events;
-                numberRate[b] -= events;
-                if (pair.destination != cell) {
-                    if (cell >= 0) births_.add(cell, n, s, l, g);
-                    cell = pair.destination;
-                    n = s = l = g = 0.0;
+            const std::uint16_t* partner = t.partner.data() + t.rowPairs[a];
+            const double* beta = t.kernel.data() + t.rowPairs[a];
+            const double bornNumber = 0.5 * na, bornSolid = na * grid.solid(a), bornLiquid = na * grid.liquid(a),
+                         bornGas = na * grid.gas(a);
+            double deaths = 0.0;
+            for (int group = t.rowGroups[a]; group < t.rowGroups[a + 1]; ++group) {
+                const int size = t.groupSize[group];
+                // Four independent sums keep the pipeline full; their order
+                // only changes the result at round-off.
+                double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+                int q = 0;
+                for (; q + 3 < size; q += 4) {
+                    m0 += beta[q] * number[partner[q]];
+                    m1 += beta[q + 1] * number[partner[q + 1]];
+                    m2 += beta[q + 2] * number[partner[q + 2]];
+                    m3 += beta[q + 3] * number[partner[q + 3]];
                 }
-                n += events;
-                s += events * (xa.s + x[b].s);
-                l += events * (xa.l + x[b].l);
-                g += events * (xa.g + x[b].g);
+                for (; q < size; ++q) m0 += beta[q] * number[partner[q]];
+                const double m = (m0 + m1) + (m2 + m3);
+                partner += size;
+                beta += size;
+                deaths += m;
+                births_.add(t.groupCell[group], bornNumber * m, bornSolid * m, bornLiquid * m, bornGas * m);
             }
-            if (cell >= 0) births_.add(cell, n, s, l, g);
-            numberRate[a] -= lossA;
+            numberRate[a] -= na * deaths;
         }
         births_.placeInto(rate, c);
     }

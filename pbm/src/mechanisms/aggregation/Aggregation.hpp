@@ -1,11 +1,19 @@
 #pragma once
 // Aggregation (eqs 6.24-6.26) with the cell average technique.
 //
+// With M(a, D) = sum over partners b whose aggregate with a falls in cell D of
+// beta(a,b) N_b (all ordered partners, b over every bin), the symmetry of the
+// kernel and of the destination gives, for each cell D,
+//     births in number       1/2 sum_a N_a M(a,D)
+//     births' solid volume   sum_a N_a s_a M(a,D)     (likewise l, g)
+// and the deaths of a are N_a sum_D M(a,D). So one evaluation is one pass
+// over, for every bin a, its partners sorted by destination cell: a single
+// accumulator per pair, and four additions per (a, D).
+//
 // Everything that does not change between rate evaluations is precomputed
-// once per kernel: the list of bin pairs with a non-zero kernel, each pair's
-// kernel value (with the 1/2 of a pair of identical bins folded in) and the
-// cell its aggregate falls in. One evaluation is then a single pass over that
-// table. Rebuild the mechanism when the kernel's inputs change.
+// once per kernel (partners with a non-zero kernel, their kernel values, the
+// destination cells); rebuild the mechanism when the kernel's inputs change.
+#include <cstdint>
 #include <vector>
 
 #include "mechanisms/Mechanism.hpp"
@@ -19,23 +27,20 @@ public:
     Aggregation(const Grid& grid, int compartmentCount, const AggregationKernel& kernel);
     std::string name() const override { return "aggregation"; }
     void addRate(const PopulationState& state, PopulationState& rate) const override;
-    std::size_t pairCount(int compartment) const { return tables_[compartment].pairs.size(); }
+    // Ordered pairs (a, b) with a non-zero kernel, and distinct (a, cell) groups.
+    std::size_t pairCount(int compartment) const { return tables_[compartment].kernel.size(); }
+    std::size_t groupCount(int compartment) const { return tables_[compartment].groupCell.size(); }
 
 private:
-    struct Pair {
-        int partner;      // b
-        int destination;  // cell of the aggregate (beyondGrid() when off the grid)
-        double eventRate; // beta(a,b), halved when a == b
-    };
     struct PairTable {
-        std::vector<int> rowStart; // pairs (a, b >= a) of bin a: [rowStart[a], rowStart[a+1])
-        std::vector<Pair> pairs;
-    };
-    struct Point {
-        double s, l, g;
+        std::vector<int> rowGroups;          // groups of bin a: [rowGroups[a], rowGroups[a+1])
+        std::vector<int> rowPairs;           // first pair of bin a
+        std::vector<int> groupCell;          // destination (beyondGrid() when off the grid)
+        std::vector<int> groupSize;          // partners in the group
+        std::vector<std::uint16_t> partner;  // b, grouped by destination
+        std::vector<double> kernel;          // beta(a,b), in the same order
     };
     const Grid* grid_;
-    std::vector<Point> pivots_; // bin coordinates, packed for the inner loop
     std::vector<PairTable> tables_;
     mutable CellAverageBirths births_; // scratch space, reused between evaluations
 };
