@@ -9,6 +9,13 @@
 // - Strang splitting of the same exchange into its two directions (each a
 //   Transfer of its own): second order in the split step (observed order
 //   between steps 0.5 s and 0.25 s within 1.8..2.2), number conserved to 1e-12;
+// - the additive pair ARK3(2)4L[2]SA (kennedyCarpenter32): its tableau meets
+//   the order conditions (order 3 for each part and their coupling, 2 for the
+//   embedded weights) to 1e-12; with the up-flow implicit and the down-flow
+//   explicit it shows order 3 at fixed steps 0.25 and 0.125 s (2.7..3.3);
+//   with a stiff implicit up-flow (psi 300/s, relaxing in 3 ms) it meets the
+//   exact solution at 50 s within 1e-5 at relTol 1e-6 in at most 150 steps
+//   (the transient's), where Dormand-Prince, explicit, needs more than 3000;
 // - failures are errors, not clips: explicit Euler at 3x its emptying time
 //   reports a negative density; a step floor above the needed step, and a NaN
 //   from a rate, are reported as IntegrationError.
@@ -112,6 +119,76 @@ int main()
         }
         std::printf("Strang splitting errors: %.4e (0.5 s), %.4e (0.25 s)\n", errors[0], errors[1]);
         check.absolute("Strang splitting observed order", std::log(errors[0] / errors[1]) / std::log(2.0), 2.0, 0.2);
+    }
+
+    {
+        const ButcherTableau ark = kennedyCarpenter32();
+        const int n = static_cast<int>(ark.b.size());
+        // Order conditions of each part (A = explicit or implicit matrix, rows
+        // summing to the shared c): sum b = 1, sum b c = 1/2, sum b c^2 = 1/3,
+        // sum b A c = 1/6. With b and c shared by the parts, the coupling
+        // conditions of order 3 are these same sums.
+        double worst = 0.0;
+        for (const auto* a : {&ark.a, &ark.aImplicit}) {
+            double sb = 0, sbc = 0, sbc2 = 0, sbac = 0;
+            for (int i = 0; i < n; ++i) {
+                double rowSum = 0.0, ac = 0.0;
+                for (int j = 0; j < static_cast<int>((*a)[i].size()); ++j) {
+                    rowSum += (*a)[i][j];
+                    ac += (*a)[i][j] * ark.c[j];
+                }
+                worst = std::max(worst, std::abs(rowSum - ark.c[i]));
+                sb += ark.b[i];
+                sbc += ark.b[i] * ark.c[i];
+                sbc2 += ark.b[i] * ark.c[i] * ark.c[i];
+                sbac += ark.b[i] * ac;
+            }
+            worst = std::max({worst, std::abs(sb - 1.0), std::abs(sbc - 0.5), std::abs(sbc2 - 1.0 / 3), std::abs(sbac - 1.0 / 6)});
+        }
+        // The embedded weights: order 2.
+        double sbh = 0, sbhc = 0;
+        for (int i = 0; i < n; ++i) {
+            sbh += ark.bEmbedded[i];
+            sbhc += ark.bEmbedded[i] * ark.c[i];
+        }
+        worst = std::max({worst, std::abs(sbh - 1.0), std::abs(sbhc - 0.5)});
+        check.atMost("ARK3(2)4L[2]SA order conditions, worst residual", worst, 1e-12);
+
+        std::vector<std::vector<Eigen::VectorXd>> up(2, std::vector<Eigen::VectorXd>(2, Eigen::VectorXd::Zero(1))), down = up;
+        down[0][1] = Eigen::VectorXd::Constant(1, psiDown);
+        const Transfer downward(exchange.grid, down);
+        const RateFunction explicitPart = [&](const PopulationState& y, PopulationState& r) { r.setZero(); downward.addRate(y, r); };
+        // Up-flow psiUp (non-stiff) at fixed steps: the error ratio gives the order.
+        up[1][0] = Eigen::VectorXd::Constant(1, psiUp);
+        const Transfer upward(exchange.grid, up);
+        double errors[2];
+        for (int i = 0; i < 2; ++i) {
+            EmbeddedRungeKuttaSettings fixed;
+            fixed.relTol = 1e6; // never rejects: every step is maxStep
+            fixed.maxStep = i == 0 ? 0.25 : 0.125;
+            PopulationState s = exchange.start();
+            EmbeddedRungeKutta(kennedyCarpenter32(), fixed).advance(s, 0.0, t1, explicitPart, upward);
+            errors[i] = std::abs(s.number(0)[0] - Exchange::exactTop(t1)) / Exchange::exactTop(t1);
+        }
+        std::printf("kennedyCarpenter32 errors at fixed steps: %.4e (0.25 s), %.4e (0.125 s)\n", errors[0], errors[1]);
+        check.absolute("kennedyCarpenter32 observed order", std::log(errors[0] / errors[1]) / std::log(2.0), 3.0, 0.3);
+
+        // A stiff up-flow taken implicitly. Resolving its 3 ms transient to
+        // relTol 1e-6 takes about 130 steps; after it, none are needed.
+        const double psiStiff = 300.0, tStiff = 50.0;
+        up[1][0] = Eigen::VectorXd::Constant(1, psiStiff);
+        const Transfer stiff(exchange.grid, up);
+        const double nInf = psiStiff / (psiStiff + psiDown);
+        const double exact = nInf - nInf * std::exp(-(psiStiff + psiDown) * tStiff);
+        EmbeddedRungeKuttaSettings tol;
+        tol.relTol = 1e-6;
+        PopulationState s = exchange.start();
+        const StepReport imex = EmbeddedRungeKutta(kennedyCarpenter32(), tol).advance(s, 0.0, tStiff, explicitPart, stiff);
+        check.relative("kennedyCarpenter32, stiff implicit exchange: top at 50 s", s.number(0)[0], exact, 1e-5);
+        check.atMost("kennedyCarpenter32, stiff implicit exchange: steps to 50 s", static_cast<double>(imex.steps + imex.rejected), 150);
+        PopulationState e = exchange.start();
+        const StepReport dp = EmbeddedRungeKutta(dormandPrince54(), tol).advance(e, 0.0, tStiff, explicitPart, stiff);
+        check.atLeast("Dormand-Prince (explicit) on the same stiff exchange: steps to 50 s", static_cast<double>(dp.steps), 3000);
     }
 
     ExplicitEulerSettings tooLarge;

@@ -306,8 +306,10 @@ void readControl(CaseDefinition& c, const Dictionary& d)
     i.allowOnly({"method", "relTol", "absTol", "cflFraction", "minStep", "splitStep"});
     IntegratorSettings& s = c.integrator;
     s.method = i.word("method");
-    if (s.method != "dormandPrince54" && s.method != "bogackiShampine32" && s.method != "explicitEuler")
-        i.fail("method", "unknown method '" + s.method + "' (dormandPrince54, bogackiShampine32 or explicitEuler)");
+    if (s.method != "dormandPrince54" && s.method != "bogackiShampine32" && s.method != "kennedyCarpenter32"
+        && s.method != "explicitEuler")
+        i.fail("method", "unknown method '" + s.method
+                             + "' (kennedyCarpenter32, dormandPrince54, bogackiShampine32 or explicitEuler)");
     if (s.method == "explicitEuler") s.cflFraction = i.has("cflFraction") ? i.positiveScalar("cflFraction") : s.cflFraction;
     else s.relTol = i.has("relTol") ? i.positiveScalar("relTol") : s.relTol;
     if (i.has("minStep")) s.minStep = i.positiveScalar("minStep");

@@ -54,6 +54,13 @@ void CaseModel::rate(const PopulationState& state, PopulationState& rate) const
     for (const auto& m : transport.mechanisms()) m->addRate(state, rate);
 }
 
+void CaseModel::rateWithoutTransfer(const PopulationState& state, PopulationState& rate) const
+{
+    events.rate(state, rate);
+    for (const auto& m : transport.mechanisms())
+        if (dynamic_cast<const LinearRate*>(m.get()) != transfer) m->addRate(state, rate);
+}
+
 std::vector<std::string> CaseModel::mechanismNames() const
 {
     std::vector<std::string> names;
@@ -107,7 +114,9 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
     if (c.transfer && compartments > 1) {
         std::vector<std::vector<Eigen::VectorXd>> rates;
         for (int i = 0; i < compartments; ++i) rates.push_back((*conditions)[i].transferRate);
-        model.transport.add(std::make_unique<Transfer>(grid, rates));
+        auto transfer = std::make_unique<Transfer>(grid, rates);
+        model.transfer = transfer.get();
+        model.transport.add(std::move(transfer));
     }
     return model;
 }
@@ -124,7 +133,10 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& s, double a
     r.relTol = s.relTol;
     r.absTol = s.absTol > 0.0 ? s.absTol : absTol;
     r.minStep = s.minStep;
-    return std::make_unique<EmbeddedRungeKutta>(s.method == "bogackiShampine32" ? bogackiShampine32() : dormandPrince54(), r);
+    return std::make_unique<EmbeddedRungeKutta>(s.method == "bogackiShampine32"    ? bogackiShampine32()
+                                                : s.method == "kennedyCarpenter32" ? kennedyCarpenter32()
+                                                                                   : dormandPrince54(),
+                                                r);
 }
 
 namespace {
@@ -185,7 +197,11 @@ CaseResults runCase(const CaseDefinition& c, std::ostream& log)
                 results.steps.merge(StrangSplitting(*integrator, c.integrator.splitStep)
                                         .advance(state, t0, t1, events, transport, eventsStep, transportStep));
             } else {
-                const StepReport r = integrator->advance(state, t0, t1, rate, step);
+                const RateFunction withoutTransfer = [&model](const PopulationState& y, PopulationState& r) {
+                    model.rateWithoutTransfer(y, r);
+                };
+                const StepReport r = model.transfer ? integrator->advance(state, t0, t1, withoutTransfer, *model.transfer, step)
+                                                    : integrator->advance(state, t0, t1, rate, step);
                 if (r.nextStep > 0.0) step = r.nextStep;
                 results.steps.merge(r);
             }

@@ -34,9 +34,14 @@ PopulationState initialState(const CaseDefinition& c);
 // population events (aggregation, breakage) and transport in the internal
 // coordinates and between compartments (liquid addition, consolidation,
 // transfer), the two parts of a split integration.
+// Transfer, when on, is in `transport` and is also the linear part that an
+// additive (IMEX) integrator takes implicitly.
 struct CaseModel {
     Model events, transport;
+    const LinearRate* transfer = nullptr;
     void rate(const PopulationState& state, PopulationState& rate) const;
+    // Everything but transfer: the explicit part of an additive integration.
+    void rateWithoutTransfer(const PopulationState& state, PopulationState& rate) const;
     std::vector<std::string> mechanismNames() const;
 };
 CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentConditions>* conditions,

@@ -36,6 +36,30 @@ ButcherTableau dormandPrince54()
             true};
 }
 
+ButcherTableau kennedyCarpenter32()
+{
+    const double gamma = 1767732205903.0 / 4055673282236.0;
+    const std::vector<double> b = {1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
+                                   11266239266428.0 / 11593286722821.0, gamma};
+    ButcherTableau t{"kennedyCarpenter32",
+                     {{},
+                      {2.0 * gamma},
+                      {5535828885825.0 / 10492691773637.0, 788022342437.0 / 10882634858940.0},
+                      {6485989280629.0 / 16251701735622.0, -4246266847089.0 / 9704473918619.0,
+                       10755448449292.0 / 10357097424841.0}},
+                     b,
+                     {2756255671327.0 / 12835298489170.0, -10771552573575.0 / 22201958757719.0,
+                      9247589265047.0 / 10645013368117.0, 2193209047091.0 / 5459859503100.0},
+                     {0.0, 2.0 * gamma, 3.0 / 5, 1.0},
+                     2,
+                     false,
+                     {{0.0},
+                      {gamma, gamma},
+                      {2746238789719.0 / 10658868560708.0, -640167445237.0 / 6845629431997.0, gamma},
+                      {b[0], b[1], b[2], gamma}}};
+    return t;
+}
+
 EmbeddedRungeKutta::EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKuttaSettings settings)
     : tableau_(std::move(tableau)), settings_(settings)
 {
@@ -45,15 +69,36 @@ EmbeddedRungeKutta::EmbeddedRungeKutta(ButcherTableau tableau, EmbeddedRungeKutt
 StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
                                        double firstStep) const
 {
+    return integrate(state, t0, t1, rate, nullptr, firstStep);
+}
+
+StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                                       const LinearRate& linear, double firstStep) const
+{
+    if (tableau_.aImplicit.empty()) return Integrator::advance(state, t0, t1, rate, linear, firstStep);
+    return integrate(state, t0, t1, rate, &linear, firstStep);
+}
+
+StepReport EmbeddedRungeKutta::integrate(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                                         const LinearRate* linear, double firstStep) const
+{
     const int stages = static_cast<int>(tableau_.b.size());
     const double absTol = settings_.absTol > 0.0 ? settings_.absTol
                                                  : settings_.relTol * 1e-6 * state.values().cwiseAbs().maxCoeff();
     std::vector<PopulationState> k(stages, PopulationState(state.binCount(), state.compartmentCount()));
+    // L Y_i of the implicit part (empty without one)
+    std::vector<PopulationState> kLinear(linear ? stages : 0, PopulationState(state.binCount(), state.compartmentCount()));
     PopulationState trial(state.binCount(), state.compartmentCount());
+    PopulationState stageRhs(state.binCount(), state.compartmentCount());
     StepReport report;
+    auto linearRate = [&](const PopulationState& y, PopulationState& out) {
+        out.setZero();
+        linear->addLinearRate(y, out);
+    };
 
     rate(state, k[0]);
     ++report.evaluations;
+    if (linear) linearRate(state, kLinear[0]);
     // First step (Hairer, Norsett and Wanner, Solving ODEs I, II.4): a trial
     // Euler step estimates the second derivative, and the step is the one
     // whose leading error term meets the tolerance.
@@ -90,8 +135,16 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
         bool stagesDefined = true;
         for (int i = 1; i < stages && stagesDefined; ++i) {
             trial.values() = state.values();
-            for (int j = 0; j < i; ++j)
+            for (int j = 0; j < i; ++j) {
                 if (tableau_.a[i][j] != 0.0) trial.values() += (h * tableau_.a[i][j]) * k[j].values();
+                if (linear && tableau_.aImplicit[i][j] != 0.0)
+                    trial.values() += (h * tableau_.aImplicit[i][j]) * kLinear[j].values();
+            }
+            if (linear) {
+                stageRhs.values() = trial.values();
+                linear->solveShifted(h * tableau_.aImplicit[i][i], stageRhs, trial);
+                linearRate(trial, kLinear[i]);
+            }
             try {
                 rate(trial, k[i]);
             } catch (const UndefinedRate&) {
@@ -107,9 +160,16 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
         Eigen::VectorXd next = state.values();
         Eigen::VectorXd error = Eigen::VectorXd::Zero(next.size());
         for (int i = 0; i < stages; ++i) {
-            if (tableau_.b[i] != 0.0) next += (h * tableau_.b[i]) * k[i].values();
+            // f + L y with the weights the two parts share
+            if (tableau_.b[i] != 0.0) {
+                next += (h * tableau_.b[i]) * k[i].values();
+                if (linear) next += (h * tableau_.b[i]) * kLinear[i].values();
+            }
             const double e = tableau_.b[i] - tableau_.bEmbedded[i];
-            if (e != 0.0) error += (h * e) * k[i].values();
+            if (e != 0.0) {
+                error += (h * e) * k[i].values();
+                if (linear) error += (h * e) * kLinear[i].values();
+            }
         }
         const Eigen::ArrayXd scale = absTol + settings_.relTol * state.values().cwiseAbs().cwiseMax(next.cwiseAbs()).array();
         const double norm = std::sqrt((error.array() / scale).square().mean());
@@ -138,6 +198,7 @@ StepReport EmbeddedRungeKutta::advance(PopulationState& state, double t0, double
         } else {
             rate(state, k[0]);
             ++report.evaluations;
+            if (linear) linearRate(state, kLinear[0]);
         }
         const double grow = norm > 0.0 ? 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)) : 5.0;
         const double proposed = std::min(h * std::min(5.0, std::max(0.2, grow)), settings_.maxStep);

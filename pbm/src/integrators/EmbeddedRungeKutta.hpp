@@ -14,6 +14,14 @@
 // The first step is the caller's (firstStep, typically the nextStep of the
 // previous call) or else follows Hairer, Norsett and Wanner (Solving ODEs I,
 // section II.4). Falling below minStep is an error.
+//
+// Additive (IMEX) pairs take a linear part L of the rate implicitly: stage i
+// solves (I - h a_ii L) Y_i = y + h sum_j<i (a_ij f(Y_j) + aImplicit_ij L Y_j)
+// and the step and its error estimate use f + L with the shared weights. The
+// Kennedy-Carpenter pair ARK3(2)4L[2]SA has an L-stable, stiffly accurate
+// implicit part, so the fast exchange between compartments costs no step
+// size: the steps follow the slow aggregation. Its explicit part alone is an
+// ordinary 3(2) pair (used when no linear part is given).
 #include <vector>
 
 #include "integrators/Integrator.hpp"
@@ -26,10 +34,13 @@ struct ButcherTableau {
     std::vector<double> b, bEmbedded, c;
     int embeddedOrder;
     bool firstSameAsLast;
+    std::vector<std::vector<double>> aImplicit{}; // a[i][j], j <= i, of an additive pair; empty: explicit only
 };
 
 ButcherTableau bogackiShampine32();
 ButcherTableau dormandPrince54();
+// Kennedy and Carpenter, Appl. Numer. Math. 44 (2003) 139-181, ARK3(2)4L[2]SA.
+ButcherTableau kennedyCarpenter32();
 
 struct EmbeddedRungeKuttaSettings {
     double relTol = 1e-6;
@@ -46,8 +57,12 @@ public:
     std::string name() const override { return tableau_.name; }
     StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
                        double firstStep = 0.0) const override;
+    StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate, const LinearRate& linear,
+                       double firstStep = 0.0) const override;
 
 private:
+    StepReport integrate(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                         const LinearRate* linear, double firstStep) const;
     ButcherTableau tableau_;
     EmbeddedRungeKuttaSettings settings_;
 };

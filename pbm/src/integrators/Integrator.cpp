@@ -14,6 +14,16 @@ void StepReport::merge(const StepReport& o)
     if (o.nextStep > 0.0) nextStep = o.nextStep;
 }
 
+StepReport Integrator::advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                               const LinearRate& linear, double firstStep) const
+{
+    const RateFunction whole = [&](const PopulationState& y, PopulationState& r) {
+        rate(y, r);
+        linear.addLinearRate(y, r);
+    };
+    return advance(state, t0, t1, whole, firstStep);
+}
+
 double emptyingTime(const PopulationState& state, const PopulationState& rate)
 {
     const auto n = state.allNumbers();

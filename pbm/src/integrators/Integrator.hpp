@@ -12,6 +12,18 @@ namespace pbm {
 
 using RateFunction = std::function<void(const PopulationState& state, PopulationState& rate)>;
 
+// A linear part L of the rate, dy/dt = f(y) + L y, that an implicit stage can
+// solve with. Transfer between compartments is one: stiff (rates of about
+// 1/s against minutes of aggregation) and cheap to solve per size class.
+class LinearRate {
+public:
+    virtual ~LinearRate() = default;
+    // rate += L y
+    virtual void addLinearRate(const PopulationState& y, PopulationState& rate) const = 0;
+    // Solves (I - a L) y = rhs for y (a >= 0).
+    virtual void solveShifted(double a, const PopulationState& rhs, PopulationState& y) const = 0;
+};
+
 struct StepReport {
     long steps = 0;        // accepted steps
     long rejected = 0;     // rejected steps (error too large or a negative density)
@@ -37,6 +49,10 @@ public:
     // firstStep > 0 is a first step to try (adaptive methods).
     virtual StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
                                double firstStep = 0.0) const = 0;
+    // The same for dy/dt = rate(y) + L y. Methods with an implicit part take
+    // L implicitly; the others (this default) add L y to the rate.
+    virtual StepReport advance(PopulationState& state, double t0, double t1, const RateFunction& rate,
+                               const LinearRate& linear, double firstStep = 0.0) const;
 };
 
 // The explicit step at which the fastest-emptying bin would lose all its

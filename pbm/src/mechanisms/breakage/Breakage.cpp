@@ -24,45 +24,55 @@ Segment uniformFragmentIn(const Axis& axis, int cell, double parent)
 } // namespace
 
 Breakage::Breakage(const Grid& grid, int compartmentCount, const BreakageSelection& selection)
-    : grid_(&grid), selection_(compartmentCount, std::vector<double>(grid.binCount())), fragments_(grid.binCount()),
-      births_(grid)
+    : grid_(&grid), selection_(compartmentCount, std::vector<double>(grid.binCount())), births_(grid)
 {
-    constexpr double fragmentsPerBreak = 2.0;
     for (int c = 0; c < compartmentCount; ++c)
         for (int b = 0; b < grid.binCount(); ++b) selection_[c][b] = selection.rate(c, b);
-
-    for (int parent = 0; parent < grid.binCount(); ++parent) {
-        const auto ijk = grid.indices(parent);
-        for (int i = 0; i <= ijk[0]; ++i) {
-            const Segment fs = uniformFragmentIn(grid.axis(Solid), i, grid.solid(parent));
-            if (fs.fraction == 0.0) continue;
-            for (int j = 0; j <= ijk[1]; ++j) {
-                const Segment fl = uniformFragmentIn(grid.axis(Liquid), j, grid.liquid(parent));
-                if (fl.fraction == 0.0) continue;
-                for (int k = 0; k <= ijk[2]; ++k) {
-                    const Segment fg = uniformFragmentIn(grid.axis(Gas), k, grid.gas(parent));
-                    if (fg.fraction == 0.0) continue;
-                    const double n = fragmentsPerBreak * fs.fraction * fl.fraction * fg.fraction;
-                    fragments_[parent].push_back({grid.index(i, j, k), n, n * fs.mean, n * fl.mean, n * fg.mean});
-                }
+    for (int d = 0; d < 3; ++d) {
+        const Axis& axis = grid.axis(static_cast<Coordinate>(d));
+        fraction_[d] = moment_[d] = Eigen::MatrixXd::Zero(axis.size(), axis.size());
+        for (int parent = 0; parent < axis.size(); ++parent)
+            for (int i = 0; i <= parent; ++i) {
+                const Segment f = uniformFragmentIn(axis, i, axis.pivot(parent));
+                fraction_[d](i, parent) = f.fraction;
+                moment_[d](i, parent) = f.fraction * f.mean;
             }
-        }
     }
 }
 
 void Breakage::addRate(const PopulationState& state, PopulationState& rate) const
 {
+    constexpr double fragmentsPerBreak = 2.0;
+    const int ns = grid_->axis(Solid).size(), nl = grid_->axis(Liquid).size(), ng = grid_->axis(Gas).size();
+    const int bins = grid_->binCount();
+    using Matrix = Eigen::MatrixXd;
+    using Map = Eigen::Map<const Matrix>;
+    Eigen::VectorXd breaks(bins);
     for (int c = 0; c < state.compartmentCount(); ++c) {
         const auto number = state.number(c);
         auto numberRate = rate.number(c);
-        births_.clear();
-        for (int parent = 0; parent < grid_->binCount(); ++parent) {
-            const double breaks = selection_[c][parent] * number[parent];
-            if (breaks == 0.0) continue;
-            numberRate[parent] -= breaks;
-            for (const FragmentShare& f : fragments_[parent])
-                births_.add(f.cell, breaks * f.number, breaks * f.solid, breaks * f.liquid, breaks * f.gas);
+        for (int b = 0; b < bins; ++b) breaks[b] = selection_[c][b] * number[b];
+        numberRate -= breaks;
+        // Bin (i, j, k) is at (i nl + j) ng + k: as a column-major ng x (ns nl)
+        // matrix the gas index runs down the columns.
+        const Map x(breaks.data(), ng, ns * nl);
+        const Matrix gasCount = fraction_[Gas] * x, gasMoment = moment_[Gas] * x;
+        // Liquid: each solid class is an ng x nl block.
+        Matrix count(ng * nl, ns), liquidMoment(ng * nl, ns), gasOnly(ng * nl, ns);
+        for (int i = 0; i < ns; ++i) {
+            const auto block = [&](const Matrix& m) { return Map(m.data() + i * ng * nl, ng, nl); };
+            Eigen::Map<Matrix>(count.col(i).data(), ng, nl) = block(gasCount) * fraction_[Liquid].transpose();
+            Eigen::Map<Matrix>(liquidMoment.col(i).data(), ng, nl) = block(gasCount) * moment_[Liquid].transpose();
+            Eigen::Map<Matrix>(gasOnly.col(i).data(), ng, nl) = block(gasMoment) * fraction_[Liquid].transpose();
         }
+        // Solid: columns are the solid classes.
+        const Matrix n = count * fraction_[Solid].transpose(), s = count * moment_[Solid].transpose(),
+                     l = liquidMoment * fraction_[Solid].transpose(), g = gasOnly * fraction_[Solid].transpose();
+        births_.clear();
+        for (int b = 0; b < bins; ++b)
+            if (n.data()[b] != 0.0)
+                births_.add(b, fragmentsPerBreak * n.data()[b], fragmentsPerBreak * s.data()[b],
+                            fragmentsPerBreak * l.data()[b], fragmentsPerBreak * g.data()[b]);
         births_.placeInto(rate, c);
     }
 }

@@ -11,6 +11,7 @@
 // exactly; the fragments are integrated over each cell analytically and
 // placed by the cell average technique. A fragment share below the first pivot
 // of a coordinate leaves the grid and is tallied (see CellAverage.hpp).
+#include <Eigen/Dense>
 #include <vector>
 
 #include "mechanisms/Mechanism.hpp"
@@ -26,15 +27,13 @@ public:
     void addRate(const PopulationState& state, PopulationState& rate) const override;
 
 private:
-    // Fragments of one break of a parent that fall in one cell: their number
-    // and total s, l, g.
-    struct FragmentShare {
-        int cell;
-        double number, solid, liquid, gas;
-    };
+    // Per coordinate d, fraction(d)(i, I): the share of a parent at pivot I's
+    // fragments that falls in cell i, and share(d)(i, I) times their mean
+    // position. The fragment distribution is a product over coordinates, so
+    // the births of all parents are three one-dimensional contractions.
     const Grid* grid_;
-    std::vector<std::vector<double>> selection_;          // [compartment][bin]
-    std::vector<std::vector<FragmentShare>> fragments_;   // [parent bin]
+    std::vector<std::vector<double>> selection_; // [compartment][bin]
+    Eigen::MatrixXd fraction_[3], moment_[3];
     mutable CellAverageBirths births_;
 };
 

@@ -3,18 +3,25 @@
 // compartments): rate(from, to, i) is the fraction of the granules of solid
 // class i in `from` that move to `to` per second (1/s). Number, s, l and g are
 // conserved exactly; off-grid tallies stay where the granules left the grid.
+//
+// Transfer is linear: per solid class i, dN/dt = T_i N for the vector N of
+// one bin's granules over the compartments. An implicit stage solves
+// (I - a T_i) N = rhs with an N x N factorisation per class.
 #include <vector>
 
+#include "integrators/Integrator.hpp"
 #include "mechanisms/Mechanism.hpp"
 
 namespace pbm {
 
-class Transfer : public Mechanism {
+class Transfer : public Mechanism, public LinearRate {
 public:
     // rates[from][to] has one entry per solid class; the diagonal is ignored.
     Transfer(const Grid& grid, std::vector<std::vector<Eigen::VectorXd>> rates);
     std::string name() const override { return "transfer"; }
     void addRate(const PopulationState& state, PopulationState& rate) const override;
+    void addLinearRate(const PopulationState& y, PopulationState& rate) const override { addRate(y, rate); }
+    void solveShifted(double a, const PopulationState& rhs, PopulationState& y) const override;
 
 private:
     const Grid* grid_;
