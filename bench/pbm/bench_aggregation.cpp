@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <algorithm>
 #include <utility>
 #include <random>
 
@@ -40,21 +41,15 @@ void naiveRate(const Grid& grid, const AggregationKernel& kernel, const Populati
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Wall and processor time per call, in ms. On a shared machine the processor
-// time is the fairer figure: it excludes time the process spent waiting.
+// Wall and processor time per call, in ms, of `calls` calls.
 template <class F>
-std::pair<double, double> millisecondsPerCall(F f, double minimumSeconds)
+std::pair<double, double> millisecondsPerCall(F f, int calls)
 {
-    int calls = 0;
     const auto start = std::chrono::steady_clock::now();
     const double cpuStart = cpuSeconds();
-    double elapsed = 0.0;
-    do {
-        f();
-        ++calls;
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    } while (elapsed < minimumSeconds);
-    return {1e3 * elapsed / calls, 1e3 * (cpuSeconds() - cpuStart) / calls};
+    for (int i = 0; i < calls; ++i) f();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {1e3 * wall / calls, 1e3 * (cpuSeconds() - cpuStart) / calls};
 }
 
 } // namespace
@@ -80,12 +75,20 @@ int main()
 
     PopulationState tableRate(grid.binCount(), 1), naive(grid.binCount(), 1);
     CellAverageBirths births(grid);
-    const auto tableMs = millisecondsPerCall([&] { tableRate.setZero(); table.addRate(state, tableRate); }, 1.0);
-    const auto naiveMs = millisecondsPerCall([&] { naive.setZero(); naiveRate(grid, kernel, state, naive, births); }, 2.0);
+    // The machine is shared: the two methods are timed in alternating rounds
+    // and each keeps its fastest round (the one least disturbed by others).
+    std::pair<double, double> tableMs{1e9, 1e9}, naiveMs{1e9, 1e9};
+    for (int round = 0; round < 10; ++round) {
+        const auto t = millisecondsPerCall([&] { tableRate.setZero(); table.addRate(state, tableRate); }, 400);
+        const auto n = millisecondsPerCall([&] { naive.setZero(); naiveRate(grid, kernel, state, naive, births); }, 20);
+        tableMs = {std::min(tableMs.first, t.first), std::min(tableMs.second, t.second)};
+        naiveMs = {std::min(naiveMs.first, n.first), std::min(naiveMs.second, n.second)};
+    }
     const double difference = (tableRate.values() - naive.values()).cwiseAbs().maxCoeff() / naive.values().cwiseAbs().maxCoeff();
 
     std::printf("aggregation, 512 bins, one compartment, %zu ordered pairs in %zu groups of equal destination\n", table.pairCount(0), table.groupCount(0));
     std::printf("  building the pair table:      %8.3f ms (once per schedule update)\n", buildMs);
+    std::printf("  fastest of 10 alternating rounds (400 and 20 calls each):\n");
     std::printf("                                 wall ms   cpu ms\n");
     std::printf("  pair table, one evaluation:   %8.3f %8.3f   (target <= 0.25 ms)\n", tableMs.first, tableMs.second);
     std::printf("  naive double loop, one eval.: %8.3f %8.3f\n", naiveMs.first, naiveMs.second);

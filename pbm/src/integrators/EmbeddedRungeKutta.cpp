@@ -124,6 +124,7 @@ StepReport EmbeddedRungeKutta::integrate(PopulationState& state, double t0, doub
     }
     h = std::min({h, settings_.maxStep, t1 - t0});
     double t = t0;
+    double rejectedStep = 0.0, rejectedNorm = 0.0; // the last rejection of the current step (0: none)
     while (t < t1) {
         if (t + h >= t1 || t1 - (t + h) < 1e-9 * (t1 - t0)) h = t1 - t;
         if (h < settings_.minStep && h < t1 - t) {
@@ -184,9 +185,23 @@ StepReport EmbeddedRungeKutta::integrate(PopulationState& state, double t0, doub
             ((trial.allNumbers().array() < -absTol) && (trial.allNumbers().array() < state.allNumbers().array())).any();
         if (norm > 1.0 || negative) {
             ++report.rejected;
-            h *= negative ? 0.5 : std::max(0.2, 0.9 * std::pow(norm, -1.0 / (tableau_.embeddedOrder + 1)));
+            // The error of a smooth solution falls as h^(q+1). A fast
+            // transient (transfer relaxing to new rates after a schedule
+            // update) makes it fall much more slowly; two rejections in a row
+            // measure the exponent, and the next step uses it.
+            double exponent = tableau_.embeddedOrder + 1;
+            if (!negative && rejectedStep > h && rejectedNorm > norm)
+                exponent = std::clamp(std::log(rejectedNorm / norm) / std::log(rejectedStep / h), 0.25, exponent);
+            const double factor = negative ? 0.5 : std::max(exponent < tableau_.embeddedOrder + 1 ? 0.05 : 0.2,
+                                                            0.9 * std::pow(norm, -1.0 / exponent));
+            if (!negative) {
+                rejectedStep = h;
+                rejectedNorm = norm;
+            }
+            h *= std::min(factor, 0.9);
             continue;
         }
+        rejectedStep = rejectedNorm = 0.0;
         const bool atEnd = h == t1 - t;
         t = atEnd ? t1 : t + h;
         state.values() = next;
