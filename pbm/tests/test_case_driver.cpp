@@ -5,7 +5,9 @@
 //
 // Also end to end: liquid on + off grid in the written time series equals the
 // initial liquid plus the solution sprayed, to the 10 significant digits of
-// the CSV (1e-9 relative); a 1-D constant-kernel case follows
+// the CSV (1e-9 relative), with Dormand-Prince split and with
+// kennedyCarpenter32 unsplit (which also keeps the solid, 1e-9); a 1-D
+// constant-kernel case follows
 // M0 = 2 N0/(2 + beta N0 t) within 1e-6.
 #include <unistd.h>
 
@@ -161,6 +163,35 @@ int main(int argc, char** argv)
                        rows.back()[col("top_number")] + rows.back()[col("bottom_number")], 1e-9);
     }
 
+    // The same case with the additive integrator (transfer implicit), no
+    // splitting: the liquid and solid balances hold the same way.
+    {
+        auto files = validCase();
+        files["system/controlDict"] = replaced(files["system/controlDict"], "integrator { method dormandPrince54; relTol 1e-5; splitStep 30; }",
+                                               "integrator { method kennedyCarpenter32; relTol 1e-5; }");
+        const fs::path dir = root / "additive";
+        writeCase(dir, files);
+        const Run r = run(exe, dir);
+        check.isTrue("kennedyCarpenter32 case: exit status 0", r.status == 0);
+        std::vector<std::string> cols;
+        const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
+        check.isTrue("kennedyCarpenter32 case: rows of 0, 5, 10, 15, 20 g", series.size() == 5);
+        if (series.size() == 5) {
+            auto col = [&](const std::string& name) {
+                return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+            };
+            double liquid0 = 0, liquid1 = 0, solid0 = 0, solid1 = 0;
+            for (const char* c : {"top", "bottom"}) {
+                liquid0 += series.front()[col(std::string(c) + "_liquidVolume_m3")];
+                liquid1 += series.back()[col(std::string(c) + "_liquidVolume_m3")] + series.back()[col(std::string(c) + "_offGridLiquid_m3")];
+                solid0 += series.front()[col(std::string(c) + "_solidVolume_m3")];
+                solid1 += series.back()[col(std::string(c) + "_solidVolume_m3")] + series.back()[col(std::string(c) + "_offGridSolid_m3")];
+            }
+            check.relative("kennedyCarpenter32 case: liquid on + off grid = initial + 20 g", liquid1, liquid0 + 20e-3 / 1000.0, 1e-9);
+            check.relative("kennedyCarpenter32 case: solid on + off grid conserved", solid1, solid0, 1e-9);
+        }
+    }
+
     // A 1-D case (solid only) with the constant kernel: 100 s of process
     // (100 g at 60 g/min), N0 = 1e6, beta = 1e-7: M0 = 2 N0/(2 + beta N0 t).
     {
@@ -227,6 +258,8 @@ aggregation { kernel constant; beta 1e-7; }
          "collisionEnergy ((1 2 3 4) (1 2 3 4) (1 2 3 4) (1 2 3 4));", {"collisionEnergy", "constant/mechanisticSchedule", "symmetric"}},
         {"collision energies at one point only", "constant/mechanisticSchedule", "meanSpeed (0.5 0.5 0.4 0.4);",
          "collisionEnergy uniform 0.2;", {"collisionEnergy", "constant/mechanisticSchedule", "not at others"}},
+        {"unknown integrator", "system/controlDict", "method dormandPrince54;", "method rungeKutta4;",
+         {"integrator/method", "system/controlDict", "kennedyCarpenter32"}},
         {"not a number", "system/controlDict", "writeInterval 5;", "writeInterval five;", {"writeInterval", "system/controlDict"}},
     };
     int index = 0;

@@ -180,8 +180,10 @@ int main()
     }
 
     // All mechanisms over time: the spray adds liquid, nothing else creates or
-    // destroys any phase.
-    {
+    // destroys any phase. Once with everything explicit (Dormand-Prince), once
+    // additive (kennedyCarpenter32) with the transfer solved implicitly.
+    for (const bool additive : {false, true}) {
+        const std::string tag = additive ? "all mechanisms, transfer implicit" : "all mechanisms";
         PopulationState state(grid.binCount(), 2);
         state.number(0)[0] = 1e9;
         state.number(1)[0] = 1e9;
@@ -189,19 +191,28 @@ int main()
         Model model;
         model.add(std::make_unique<Aggregation>(grid, 2, kernel));
         model.add(std::make_unique<Breakage>(grid, 2, selection));
-        model.add(std::make_unique<Transfer>(grid, transferRates(rng)));
+        const Transfer transfer(grid, transferRates(rng));
+        if (!additive) model.add(std::make_unique<Transfer>(transfer));
         model.add(std::make_unique<LiquidAddition>(grid, sprayRate, SprayDistribution::SurfaceArea,
                                                    std::vector<SprayTarget>{{0, 1.0}}));
         model.add(std::make_unique<Consolidation>(grid, 2, 1e-9, 0.03));
         const Totals before = inventory(grid, state);
         const double t = 600.0;
-        const StepReport report = solve(model, state, 0.0, t, dormandPrince(1e-6));
-        std::printf("all mechanisms: %ld steps, %ld rejected, step %.3g..%.3g s\n", report.steps, report.rejected,
+        StepReport report;
+        if (additive) {
+            EmbeddedRungeKuttaSettings settings;
+            settings.relTol = 1e-6;
+            const RateFunction rest = [&model](const PopulationState& y, PopulationState& r) { model.rate(y, r); };
+            report = EmbeddedRungeKutta(kennedyCarpenter32(), settings).advance(state, 0.0, t, rest, transfer);
+        } else {
+            report = solve(model, state, 0.0, t, dormandPrince(1e-6));
+        }
+        std::printf("%s: %ld steps, %ld rejected, step %.3g..%.3g s\n", tag.c_str(), report.steps, report.rejected,
                     report.smallestStep, report.largestStep);
         const Totals after = inventory(grid, state);
-        check.relative("all mechanisms: total solid conserved", after.solid, before.solid, 1e-12);
-        check.relative("all mechanisms: liquid = initial + spray * t", after.liquid, before.liquid + sprayRate * t, 1e-12);
-        check.atLeast("all mechanisms: liquid sprayed / initial liquid (the check has something to check)", sprayRate * t / before.liquid, 4.0);
+        check.relative(tag + ": total solid conserved", after.solid, before.solid, 1e-12);
+        check.relative(tag + ": liquid = initial + spray * t", after.liquid, before.liquid + sprayRate * t, 1e-12);
+        check.atLeast(tag + ": liquid sprayed / initial liquid (the check has something to check)", sprayRate * t / before.liquid, 4.0);
     }
 
     // Liquid addition (eq 6.39): every granule gets the same share, or a share
