@@ -20,36 +20,39 @@ Aggregation::Aggregation(const Grid& grid, int compartmentCount, const Aggregati
         for (int i = 0; i < axis.size(); ++i)
             for (int j = 0; j < axis.size(); ++j) axisCell[d].push_back(axis.cellOf(axis.pivot(i) + axis.pivot(j)));
     }
-    auto destination = [&](int a, int b) {
-        const auto x = grid.indices(a), y = grid.indices(b);
-        int cell[3];
-        for (int d = 0; d < 3; ++d) {
-            cell[d] = axisCell[d][x[d] * grid.axis(static_cast<Coordinate>(d)).size() + y[d]];
-            if (cell[d] < 0) return births_.beyondGrid();
+    std::vector<int> destination(static_cast<std::size_t>(n) * n); // [a * n + b]
+    for (int a = 0; a < n; ++a) {
+        const auto x = grid.indices(a);
+        for (int b = 0; b < n; ++b) {
+            const auto y = grid.indices(b);
+            int cell[3];
+            for (int d = 0; d < 3; ++d) cell[d] = axisCell[d][x[d] * grid.axis(static_cast<Coordinate>(d)).size() + y[d]];
+            destination[a * n + b] = cell[0] < 0 || cell[1] < 0 || cell[2] < 0 ? births_.beyondGrid()
+                                                                                : grid.index(cell[0], cell[1], cell[2]);
         }
-        return grid.index(cell[0], cell[1], cell[2]);
-    };
+    }
     // Partners of every bin grouped by destination (the same for all
     // compartments): a counting sort on the cell, stable in b.
-    std::vector<std::vector<int>> byCell(n);
-    std::vector<int> cellOf(n), start(n + 2);
+    std::vector<int> byCell(static_cast<std::size_t>(n) * n), start(n + 2);
     for (int a = 0; a < n; ++a) {
+        const int* cellOf = destination.data() + a * n;
         std::fill(start.begin(), start.end(), 0);
-        for (int b = 0; b < n; ++b) ++start[(cellOf[b] = destination(a, b)) + 1];
+        for (int b = 0; b < n; ++b) ++start[cellOf[b] + 1];
         for (int cell = 0; cell <= n; ++cell) start[cell + 1] += start[cell];
-        byCell[a].resize(n);
-        for (int b = 0; b < n; ++b) byCell[a][start[cellOf[b]]++] = b;
+        for (int b = 0; b < n; ++b) byCell[a * n + start[cellOf[b]]++] = b;
     }
     std::vector<double> beta(static_cast<std::size_t>(n) * n);
     for (int c = 0; c < compartmentCount; ++c) {
         for (int a = 0; a < n; ++a)
             for (int b = a; b < n; ++b) beta[a * n + b] = beta[b * n + a] = kernel.value(c, a, b);
         PairTable& t = tables_[c];
+        t.partner.reserve(beta.size());
+        t.kernel.reserve(beta.size());
         for (int a = 0; a < n; ++a) {
             t.rowGroups.push_back(static_cast<int>(t.groupCell.size()));
             t.rowPairs.push_back(static_cast<int>(t.partner.size()));
-            for (const int b : byCell[a]) {
-                const int cell = destination(a, b);
+            for (int q = 0; q < n; ++q) {
+                const int b = byCell[a * n + q], cell = destination[a * n + b];
                 const double value = beta[a * n + b];
                 if (value == 0.0) continue; // dry pairs below LC_min
                 if (static_cast<int>(t.groupCell.size()) == t.rowGroups[a] || t.groupCell.back() != cell) {
