@@ -6,15 +6,18 @@ namespace pbm {
 
 AxisSplit splitAverage(const Axis& axis, int cell, double average)
 {
+    // The average of a packet lies between the bracketing pivots, so w is in
+    // [0, 1]; the clamp only matters for a packet of a subnormal number of
+    // granules (1e-310), whose average has lost its digits.
     const double x = axis.pivot(cell);
     if (average >= x) {
         if (cell + 1 == axis.size() || average == x) return {cell, cell, 1.0, 0.0};
         const double upperX = axis.pivot(cell + 1);
-        const double w = (upperX - average) / (upperX - x);
+        const double w = std::clamp((upperX - average) / (upperX - x), 0.0, 1.0);
         return {cell, cell + 1, w, 1.0 - w};
     }
     const double lowerX = cell == 0 ? 0.0 : axis.pivot(cell - 1);
-    const double w = (x - average) / (x - lowerX);
+    const double w = std::clamp((x - average) / (x - lowerX), 0.0, 1.0);
     return {cell - 1, cell, w, 1.0 - w};
 }
 
