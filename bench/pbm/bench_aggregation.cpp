@@ -69,27 +69,30 @@ int main()
     PopulationState state(grid.binCount(), 1);
     for (int b = 0; b < grid.binCount(); ++b) state.number(0)[b] = std::pow(10.0, exponent(rng));
 
-    const auto buildStart = std::chrono::steady_clock::now();
     const Aggregation table(grid, 1, kernel);
-    const double buildMs = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
+    std::pair<double, double> buildMs{1e9, 1e9};
+    for (int round = 0; round < 3; ++round) {
+        const auto b = millisecondsPerCall([&] { const Aggregation again(grid, 1, kernel); }, 1);
+        buildMs = {std::min(buildMs.first, b.first), std::min(buildMs.second, b.second)};
+    }
 
     PopulationState tableRate(grid.binCount(), 1), naive(grid.binCount(), 1);
     CellAverageBirths births(grid);
     // The machine is shared: the two methods are timed in alternating rounds
     // and each keeps its fastest round (the one least disturbed by others).
     std::pair<double, double> tableMs{1e9, 1e9}, naiveMs{1e9, 1e9};
-    for (int round = 0; round < 10; ++round) {
-        const auto t = millisecondsPerCall([&] { tableRate.setZero(); table.addRate(state, tableRate); }, 400);
-        const auto n = millisecondsPerCall([&] { naive.setZero(); naiveRate(grid, kernel, state, naive, births); }, 20);
+    for (int round = 0; round < 20; ++round) {
+        const auto t = millisecondsPerCall([&] { tableRate.setZero(); table.addRate(state, tableRate); }, 200);
+        const auto n = millisecondsPerCall([&] { naive.setZero(); naiveRate(grid, kernel, state, naive, births); }, 10);
         tableMs = {std::min(tableMs.first, t.first), std::min(tableMs.second, t.second)};
         naiveMs = {std::min(naiveMs.first, n.first), std::min(naiveMs.second, n.second)};
     }
     const double difference = (tableRate.values() - naive.values()).cwiseAbs().maxCoeff() / naive.values().cwiseAbs().maxCoeff();
 
     std::printf("aggregation, 512 bins, one compartment, %zu ordered pairs in %zu groups of equal destination\n", table.pairCount(0), table.groupCount(0));
-    std::printf("  building the pair table:      %8.3f ms (once per schedule update)\n", buildMs);
-    std::printf("  fastest of 10 alternating rounds (400 and 20 calls each):\n");
+    std::printf("  fastest of 20 alternating rounds (200 and 10 calls each; building: of 3):\n");
     std::printf("                                 wall ms   cpu ms\n");
+    std::printf("  building the pair table:      %8.3f %8.3f   (once per schedule update)\n", buildMs.first, buildMs.second);
     std::printf("  pair table, one evaluation:   %8.3f %8.3f   (target <= 0.25 ms)\n", tableMs.first, tableMs.second);
     std::printf("  naive double loop, one eval.: %8.3f %8.3f\n", naiveMs.first, naiveMs.second);
     std::printf("  ratio naive / table:          %8.1f %8.1f x\n", naiveMs.first / tableMs.first, naiveMs.second / tableMs.second);

@@ -4,13 +4,18 @@
 //   q = 2: M1 (on + off grid) conserved to 1e-12, M0 = 2/(tau+2) within 1e-3
 //          (embedded Dormand-Prince), number L1 error within 2 % (published
 //          cell average: about 1.5 %), M2 = 2 + tau within 2 % (published: 1 %);
-//   q = 2, 3, 4: observed order of the L1 error at least 1.8.
+//   q = 2, 3, 4: observed order of the L1 error at least 1.8;
+//   q = 2, explicit Euler at 3 % of its CFL step: runs to the end (the tail
+//          of the exponential start holds subnormal numbers of granules,
+//          which must not give an empty bin a negative rate), M1 kept to
+//          1e-12, M0 within 2 % (first order: 1.5 %).
 // Monodisperse start on a uniform grid (sums land on pivots, so the sectional
 // equations are the discrete Smoluchowski equations): N_k = (tau/2)^(k-1) /
 // (1 + tau/2)^(k+1) for k = 1..10 at tau = 4 within 1e-6 relative.
 #include <cmath>
 
 #include "integrators/EmbeddedRungeKutta.hpp"
+#include "integrators/ExplicitEuler.hpp"
 #include "mechanisms/aggregation/Aggregation.hpp"
 #include "mechanisms/aggregation/AnalyticKernels.hpp"
 #include "support/Check.hpp"
@@ -26,7 +31,7 @@ struct ExponentialRun {
     long steps;
 };
 
-ExponentialRun runExponential(int q, double tau)
+ExponentialRun runExponential(int q, double tau, const Integrator& integrator = dormandPrince(1e-8))
 {
     // From 1e-4 (number below it is 1e-4 of the total) to 2e4 (the tail at
     // tau = 100 decays as exp(-2x/102): nothing reaches the end).
@@ -39,7 +44,7 @@ ExponentialRun runExponential(int q, double tau)
     const ConstantKernel kernel(1.0);
     Model model;
     model.add(std::make_unique<Aggregation>(grid, 1, kernel));
-    const StepReport report = solve(model, state, 0.0, tau, dormandPrince(1e-8));
+    const StepReport report = solve(model, state, 0.0, tau, integrator);
 
     const std::vector<double> exact = cellNumbers(grid.axis(Solid), constantKernelExponential(1.0, 1.0, tau));
     ExponentialRun r;
@@ -70,6 +75,24 @@ int main()
     const double order = std::log(q2.l1 / q4.l1) / std::log(2.0);
     std::printf("L1: q=2 %.4e, q=3 %.4e, q=4 %.4e\n", q2.l1, q3.l1, q4.l1);
     check.atLeast("observed order of convergence, q = 2 to 4", order, 1.8);
+
+    {
+        ExplicitEulerSettings settings;
+        settings.cflFraction = 0.03;
+        bool completed = true;
+        ExponentialRun euler{};
+        try {
+            euler = runExponential(2, tau, ExplicitEuler(settings));
+        } catch (const IntegrationError& e) {
+            std::printf("explicit Euler: %s\n", e.what());
+            completed = false;
+        }
+        check.isTrue("q=2 explicit Euler at cflFraction 0.03 runs to tau = 100", completed);
+        if (completed) {
+            check.atMost("q=2 explicit Euler: M1 drift", euler.m1Drift, 1e-12);
+            check.relative("q=2 explicit Euler: M0 = 2/(tau+2)", euler.m0, 2.0 / (tau + 2.0), 0.02);
+        }
+    }
 
     // Monodisperse start.
     const int kMax = 120;

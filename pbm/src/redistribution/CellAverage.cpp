@@ -1,23 +1,21 @@
 #include "redistribution/CellAverage.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pbm {
 
 AxisSplit splitAverage(const Axis& axis, int cell, double average)
 {
-    // The average of a packet lies between the bracketing pivots, so w is in
-    // [0, 1]; the clamp only matters for a packet of a subnormal number of
-    // granules (1e-310), whose average has lost its digits.
     const double x = axis.pivot(cell);
     if (average >= x) {
         if (cell + 1 == axis.size() || average == x) return {cell, cell, 1.0, 0.0};
         const double upperX = axis.pivot(cell + 1);
-        const double w = std::clamp((upperX - average) / (upperX - x), 0.0, 1.0);
+        const double w = (upperX - average) / (upperX - x);
         return {cell, cell + 1, w, 1.0 - w};
     }
     const double lowerX = cell == 0 ? 0.0 : axis.pivot(cell - 1);
-    const double w = std::clamp((x - average) / (x - lowerX), 0.0, 1.0);
+    const double w = (x - average) / (x - lowerX);
     return {cell - 1, cell, w, 1.0 - w};
 }
 
@@ -39,10 +37,22 @@ void CellAverageBirths::placeInto(PopulationState& rate, int compartment) const
         const double n = p.number;
         if (n == 0.0) continue;
         const auto ijk = grid.indices(cell);
-        const AxisSplit split[3] = {
+        AxisSplit split[3] = {
             splitAverage(grid.axis(Solid), ijk[0], p.solid / n),
             splitAverage(grid.axis(Liquid), ijk[1], p.liquid / n),
             splitAverage(grid.axis(Gas), ijk[2], p.gas / n)};
+        // A packet whose number or volumes are subnormal (about 1e-310
+        // granules) has lost the digits of its average, and its weights can
+        // fall outside [0, 1], which would give an empty bin a negative rate:
+        // clamp them. Every other packet keeps its weights as computed (with
+        // negative trial-stage densities in it they may lie outside [0, 1]),
+        // which conserve number, s, l and g.
+        auto subnormal = [](double v) { return std::fpclassify(v) == FP_SUBNORMAL; };
+        if (subnormal(n) || subnormal(p.solid) || subnormal(p.liquid) || subnormal(p.gas))
+            for (AxisSplit& a : split) {
+                a.lowerWeight = std::clamp(a.lowerWeight, 0.0, 1.0);
+                a.upperWeight = 1.0 - a.lowerWeight;
+            }
         for (int corner = 0; corner < 8; ++corner) {
             int idx[3];
             double w = n;
