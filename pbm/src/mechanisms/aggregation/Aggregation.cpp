@@ -33,27 +33,25 @@ Aggregation::Aggregation(const Grid& grid, int compartmentCount, const Aggregati
     }
     // Partners of every bin grouped by destination (the same for all
     // compartments): a counting sort on the cell, stable in b.
-    std::vector<int> byCell(static_cast<std::size_t>(n) * n), start(n + 2);
+    std::vector<std::uint16_t> byCell(static_cast<std::size_t>(n) * n);
+    std::vector<int> start(n + 2);
     for (int a = 0; a < n; ++a) {
         const int* cellOf = destination.data() + a * n;
         std::fill(start.begin(), start.end(), 0);
         for (int b = 0; b < n; ++b) ++start[cellOf[b] + 1];
         for (int cell = 0; cell <= n; ++cell) start[cell + 1] += start[cell];
-        for (int b = 0; b < n; ++b) byCell[a * n + start[cellOf[b]]++] = b;
+        for (int b = 0; b < n; ++b) byCell[a * n + start[cellOf[b]]++] = static_cast<std::uint16_t>(b);
     }
-    std::vector<double> beta(static_cast<std::size_t>(n) * n);
     for (int c = 0; c < compartmentCount; ++c) {
-        for (int a = 0; a < n; ++a)
-            for (int b = a; b < n; ++b) beta[a * n + b] = beta[b * n + a] = kernel.value(c, a, b);
         PairTable& t = tables_[c];
-        t.partner.reserve(beta.size());
-        t.kernel.reserve(beta.size());
+        t.partner.reserve(byCell.size());
+        t.kernel.reserve(byCell.size());
         for (int a = 0; a < n; ++a) {
             t.rowGroups.push_back(static_cast<int>(t.groupCell.size()));
             t.rowPairs.push_back(static_cast<int>(t.partner.size()));
             for (int q = 0; q < n; ++q) {
                 const int b = byCell[a * n + q], cell = destination[a * n + b];
-                const double value = beta[a * n + b];
+                const double value = a <= b ? kernel.value(c, a, b) : kernel.value(c, b, a); // symmetric
                 if (value == 0.0) continue; // dry pairs below LC_min
                 if (static_cast<int>(t.groupCell.size()) == t.rowGroups[a] || t.groupCell.back() != cell) {
                     t.groupCell.push_back(cell);

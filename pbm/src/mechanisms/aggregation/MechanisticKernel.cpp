@@ -19,13 +19,16 @@ MechanisticKernel::MechanisticKernel(const Grid& grid, const Material& material,
         if (!(d.correction > 0.0))
             throw std::invalid_argument("mechanistic kernel: theta_cf must be positive");
     }
+    for (int b = 0; b < grid.binCount(); ++b) {
+        mass_.push_back(material_.mass(grid.solid(b), grid.liquid(b), grid.gas(b)));
+        wet_.push_back(material_.liquidContent(grid.solid(b), grid.liquid(b)) >= minLiquidContent_);
+    }
 }
 
 double MechanisticKernel::collisionEnergy(int c, int a, int b) const
 {
     const Grid& g = *grid_;
-    const double ma = material_.mass(g.solid(a), g.liquid(a), g.gas(a));
-    const double mb = material_.mass(g.solid(b), g.liquid(b), g.gas(b));
+    const double ma = mass_[a], mb = mass_[b];
     const double reducedMass = ma * mb / (ma + mb);
     const AggregationCollisionData& d = data_[c];
     if (d.specificEnergy.size() > 0) return reducedMass * d.specificEnergy(g.solidClass(a), g.solidClass(b));
@@ -36,9 +39,7 @@ double MechanisticKernel::collisionEnergy(int c, int a, int b) const
 double MechanisticKernel::value(int c, int a, int b) const
 {
     const Grid& g = *grid_;
-    const bool wet = material_.liquidContent(g.solid(a), g.liquid(a)) >= minLiquidContent_
-                     || material_.liquidContent(g.solid(b), g.liquid(b)) >= minLiquidContent_;
-    if (!wet) return 0.0;
+    if (!wet_[a] && !wet_[b]) return 0.0;
     const auto& d = data_[c];
     return beta0_ * d.correction * d.pairFrequency(g.solidClass(a), g.solidClass(b)) * collisionEnergy(c, a, b);
 }

@@ -38,6 +38,8 @@ private:
     Material material_;
     double beta0_, minLiquidContent_;
     std::vector<AggregationCollisionData> data_;
+    std::vector<double> mass_; // per bin, kg
+    std::vector<char> wet_;    // per bin: LC >= LC_min
 };
 
 } // namespace pbm
