@@ -14,14 +14,10 @@
 set -uo pipefail
 command -v granuFoam > /dev/null || { echo "FAIL: granuFoam not found"; exit 1; }
 here="$GRANU_PROJECT_DIR/tests/restart"
+. "$here/restartCase.sh"
 for c in pieces oneGo
 do
-    cp -r "$GRANU_PROJECT_DIR/tutorials/granuFoam/shared/bed" $c
-    cp "$here/caseParameters" $c/caseParameters
-    cp "$here/granulationStatisticsProperties" $c/constant/
-    sed -i 's/^writeFormat .*/writeFormat     binary;/; s/^startFrom .*/startFrom       latestTime;/' $c/system/controlDict
-    mkdir -p $c/DEM/post
-    (cd $c && blockMesh > log.blockMesh 2>&1) || { echo "FAIL: blockMesh"; exit 1; }
+    restart_case $c 0.2 || { echo "FAIL: setting up $c"; exit 1; }
 done
 (cd oneGo && granuFoam > log.granuFoam 2>&1) &
 reference=$!

@@ -7,14 +7,12 @@ import glob
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "statistics", "lib"))
+from statistics_output import Checks  # noqa: E402
+
 pieces, one_go, resume, times = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
-failures = 0
-
-
-def report(what, ok, detail=""):
-    global failures
-    failures += not ok
-    print(f"restart: {what}: {'PASS' if ok else 'FAIL'} {detail}")
+checks = Checks()
+report = checks.holds
 
 
 def atoms(path):
@@ -43,4 +41,4 @@ for path in sorted(glob.glob(f"{stats_pieces}/*.dat")):
     rows = lambda p: [l for l in open(p) if not l.startswith("#") and float(l.split()[0]) > float(resume)]
     a, b = rows(path), rows(f"{stats_one}/{name}")
     report(f"{name}: {len(a)} rows after {resume} s identical", len(a) > 0 and a == b)
-sys.exit(1 if failures else 0)
+checks.finish()

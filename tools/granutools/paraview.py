@@ -129,12 +129,21 @@ def write_collection(path, entries):
     atomic_write(path, write)
 
 
+def is_time_dump(path):
+    """dump.<time>: not dump.settled (a DEM script's own) nor a .tmp being written."""
+    try:
+        time_of(path)
+        return True
+    except DumpError:
+        return False
+
+
 def export(case, dump_glob="DEM/post/dump.*", with_fluid=True):
     """Write the particle files and the collection; returns a report dict."""
     import meshio
-    dumps = sorted(glob.glob(os.path.join(case, dump_glob)), key=time_of)
+    dumps = sorted((d for d in glob.glob(os.path.join(case, dump_glob)) if is_time_dump(d)), key=time_of)
     if not dumps:
-        raise DumpError(f"no particle dumps match {os.path.join(case, dump_glob)}")
+        raise DumpError(f"no particle dumps dump.<time> match {os.path.join(case, dump_glob)}")
     # Check every dump before writing anything: a bad one leaves no output
     for dump in dumps:
         read_dump(dump)

@@ -36,6 +36,10 @@ class Checks:
         self.failed += not ok
         print(f"{'ok  ' if ok else 'FAIL'} {what}: measured {measured}, reference {reference} (exact)")
 
+    def holds(self, what, ok, detail=""):
+        self.failed += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {what}{': ' + detail if detail else ''}")
+
     def finish(self):
         print(f"{self.failed} check(s) failed" if self.failed else "all checks passed")
         sys.exit(1 if self.failed else 0)
