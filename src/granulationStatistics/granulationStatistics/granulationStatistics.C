@@ -188,6 +188,9 @@ Foam::fileName Foam::granulationStatistics::stateFile() const
 
 void Foam::granulationStatistics::writeState() const
 {
+    // Dictionary entries are tokenised at the default precision: raise it
+    // so that every double reads back exactly
+    const unsigned defaultPrecision = IOstream::defaultPrecision(17);
     dictionary state;
     state.add("time0", time0_);
     state.add("step0", step0_);
@@ -206,12 +209,12 @@ void Foam::granulationStatistics::writeState() const
     const fileName tmp(file + ".tmp");
     {
         OFstream os(tmp);
-        // 17 digits: every double reads back exactly
         os.precision(17);
         os  << "// Granulation statistics accumulators of this rank at "
             << runTime_.timeName() << " s, for resuming the run" << nl;
         state.write(os, false);
     }
+    IOstream::defaultPrecision(defaultPrecision);
     Foam::mv(tmp, file);
 }
 

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# group: quick
+# Restart points with heat transfer: the heated fluidised bed of
+# tutorials/granuFoam/heatedFluidisedBed (1000 particles heated by their
+# air, compartments and a spray zone: tests/paraview's statistics) runs to
+# 0.1 s in one go and in two pieces (to 0.05 s, resumed with startFrom
+# latestTime from its DEM/in.restart). Checks (tests/restart/
+# compareRuns.py): particle positions, velocities and temperatures at
+# 0.075 and 0.1 s, the statistics summary (heating rates, mean temperatures)
+# and every time-series row after 0.05 s identical to the one-go run.
+set -uo pipefail
+command -v granuFoam > /dev/null || { echo "FAIL: granuFoam not found"; exit 1; }
+tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/heatedFluidisedBed"
+for c in pieces oneGo
+do
+    cp -r "$tutorial/case" $c && cp "$tutorial/parameters/base" $c/caseParameters \
+        && sed -i 's/^endTime .*/endTime 0.1;/; s/^writeInterval .*/writeInterval 0.025;/' $c/caseParameters \
+        && cp "$GRANU_PROJECT_DIR/tests/paraview/granulationStatisticsProperties" $c/constant/ \
+        && sed -i 's/^writeFormat .*/writeFormat     binary;/; s/^startFrom .*/startFrom       latestTime;/' $c/system/controlDict \
+        && mkdir -p $c/DEM/post && (cd $c && blockMesh > log.blockMesh 2>&1) || { echo "FAIL: setting up $c"; exit 1; }
+done
+(cd oneGo && granuFoam > log.granuFoam 2>&1) &
+reference=$!
+cd pieces
+sed -i 's/^endTime .*/endTime 0.05;/' caseParameters
+granuFoam > log.granuFoam.1 2>&1 || { tail -20 log.granuFoam.1; echo "FAIL: run to 0.05 s"; exit 1; }
+sed -i 's/^endTime .*/endTime 0.1;/' caseParameters
+granuFoam > log.granuFoam.2 2>&1 || { tail -20 log.granuFoam.2; echo "FAIL: resumed run"; exit 1; }
+grep -q 'Resuming the DEM from "DEM/post/restart.0.05"' log.granuFoam.2 || { echo "FAIL: not resumed from 0.05"; exit 1; }
+cd ..
+wait $reference || { tail -20 oneGo/log.granuFoam; echo "FAIL: one-go run"; exit 1; }
+python3 "$GRANU_PROJECT_DIR/tests/restart/compareRuns.py" pieces oneGo 0.05 0.075 0.1 || { echo "FAIL: heated restart"; exit 1; }
+echo "PASS: heated restart"
