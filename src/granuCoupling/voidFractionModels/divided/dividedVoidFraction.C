@@ -21,7 +21,8 @@ Foam::voidFractionModels::divided::divided
 )
 :
     voidFractionModel(typeName, dict, mesh, 1.5),
-    search_(search)
+    search_(search),
+    magFaceAreas_(mag(mesh.faceAreas()))
 {
     const scalar d = 1/std::sqrt(3.0);
     const vector directions[14] =
@@ -46,6 +47,86 @@ Foam::voidFractionModels::divided::divided
 }
 
 
+void Foam::voidFractionModels::divided::reachCells
+(
+    const point& centre,
+    const scalar radius,
+    const label centreCell
+) const
+{
+    const labelList& owner = mesh_.faceOwner();
+    const labelList& neighbour = mesh_.faceNeighbour();
+    const vectorField& faceAreas = mesh_.faceAreas();
+    const vectorField& faceCentres = mesh_.faceCentres();
+    const cellList& cells = mesh_.cells();
+
+    reached_.clear();
+    facePoint_.clear();
+    faceNormal_.clear();
+    reached_.append(reachedCell{centreCell, 0, 0});
+
+    // Breadth first from the centre's cell; reached_ is also the queue
+    for (label k = 0; k < reached_.size(); ++k)
+    {
+        const label celli = reached_[k].cell;
+        const label first = facePoint_.size();
+        neighbours_.clear();
+        bool unreachable = false;
+        for (const label facei : cells[celli])
+        {
+            // Outward normal times the face area, as pointInCell has it
+            const vector normal =
+                owner[facei] == celli ? faceAreas[facei] : -faceAreas[facei];
+            const scalar outside = (centre - faceCentres[facei]) & normal;
+            const scalar reach = radius*magFaceAreas_[facei];
+            if (outside >= reach)
+            {
+                // The whole sphere is beyond this face: no sample here
+                unreachable = true;
+                break;
+            }
+            if (outside > -reach)
+            {
+                facePoint_.append(faceCentres[facei]);
+                faceNormal_.append(normal);
+                if (facei < mesh_.nInternalFaces())
+                {
+                    neighbours_.append
+                    (
+                        owner[facei] == celli ? neighbour[facei] : owner[facei]
+                    );
+                }
+            }
+        }
+        if (unreachable)
+        {
+            facePoint_.setSize(first);
+            faceNormal_.setSize(first);
+            reached_[k].nFaces = -1;
+            continue;
+        }
+        reached_[k].firstFace = first;
+        reached_[k].nFaces = facePoint_.size() - first;
+        for (const label celln : neighbours_)
+        {
+            bool known = false;
+            for (const reachedCell& r : reached_)
+            {
+                if (r.cell == celln)
+                {
+                    known = true;
+                    break;
+                }
+            }
+            if (!known)
+            {
+                reached_.append(reachedCell{celln, 0, 0});
+            }
+        }
+    }
+}
+
+
 void Foam::voidFractionModels::divided::particleVolume
 (
     const demParticles& particles,
@@ -55,13 +136,8 @@ void Foam::voidFractionModels::divided::particleVolume
     volume = 0;
     const boundBox& bounds = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
-
-    const labelList& owner = mesh_.faceOwner();
-    const vectorField& faceAreas = mesh_.faceAreas();
-    const vectorField& faceCentres = mesh_.faceCentres();
-    DynamicList<label> crossedFaces(6);
-
     labelList nFound(particles.size(), 0);
+
     forAll(particles.tag, i)
     {
         const point& centre = particles.position[i];
@@ -73,72 +149,33 @@ void Foam::voidFractionModels::divided::particleVolume
         const scalar pointVolume = share*particles.volume(i);
         const label centreCell = particles.cell[i];
 
-        // Faces of the centre's cell that the sphere crosses: a sample
-        // point on the inner side of all of them is in the centre's cell
-        // (convex cells with planar faces, as the plane-based search).
-        crossedFaces.clear();
         if (centreCell >= 0)
         {
-            for (const label facei : mesh_.cells()[centreCell])
-            {
-                const vector n =
-                    (owner[facei] == centreCell ? 1 : -1)
-                   *faceAreas[facei]/mag(faceAreas[facei]);
-                if (((faceCentres[facei] - centre) & n) < R)
-                {
-                    crossedFaces.append(facei);
-                }
-            }
+            reachCells(centre, R, centreCell);
         }
-
-        label seed = centreCell;
+        // Centre on another rank (or outside): search, walking from the
+        // last point found
+        label seed = -1;
         for (const vector& offset : offsets_)
         {
             const point x = centre + R*offset;
-            label celli = centreCell;
-            label exitFace = -1;
-            for (const label facei : crossedFaces)
+            label celli;
+            if (centreCell >= 0)
             {
-                const scalar outward =
-                    (x - faceCentres[facei]) & faceAreas[facei];
-                if ((owner[facei] == centreCell ? outward : -outward) > 0)
-                {
-                    exitFace = facei;
-                    break;
-                }
+                celli = reachedCellHolding(x);
             }
-            if (centreCell < 0)
+            else
             {
                 celli = findParticleCell(search_, x, seed);
-            }
-            else if (exitFace >= 0)
-            {
-                // Usually in the cell across the face it left by
-                celli = -1;
-                if (mesh_.isInternalFace(exitFace))
+                if (celli >= 0)
                 {
-                    const label across =
-                        owner[exitFace] == centreCell
-                      ? mesh_.faceNeighbour()[exitFace]
-                      : owner[exitFace];
-                    if (mesh_.pointInCell(x, across, polyMesh::FACE_PLANES))
-                    {
-                        celli = across;
-                    }
-                }
-                if (celli < 0)
-                {
-                    celli = findParticleCell(search_, x, seed);
+                    seed = celli;
                 }
             }
             if (celli >= 0)
             {
                 volume[celli] += pointVolume;
                 ++nFound[i];
-                if (centreCell < 0)
-                {
-                    seed = celli;
-                }
             }
         }
     }
@@ -148,7 +185,6 @@ void Foam::voidFractionModels::divided::particleVolume
         Pstream::listCombineGather(nFound, plusEqOp<label>());
         Pstream::listCombineScatter(nFound);
     }
-
     forAll(particles.tag, i)
     {
         if (particles.cell[i] >= 0)

@@ -17,6 +17,17 @@ Description
     goes to the centre's cell (relies on every rank seeing every particle,
     as the global exchange provides).
 
+    Finding the cells: for each particle whose centre is on this rank, the
+    cells its sphere may reach are gathered once, by a walk from the
+    centre's cell across the faces whose plane passes within the radius,
+    each with just those faces (FACE_PLANES, as the mesh search): a sample
+    point strictly inside the sphere is always on the inner side of the
+    other faces, and no sample can lie in a cell with a face plane that
+    the sphere does not reach from the inside. Each sample point is then
+    tested against these few planes, centre's cell first, with the same
+    arithmetic as polyMesh::pointInCell, so the cells found are those of a
+    search (convex cells with planar faces, as the search assumes).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef dividedVoidFraction_H
@@ -24,6 +35,7 @@ Description
 
 #include "voidFractionModel.H"
 #include "meshSearch.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -38,6 +50,51 @@ class divided
 
     //- Sample point offsets in units of the particle radius
     vectorField offsets_;
+
+    //- Face area magnitudes (the mesh does not move)
+    const scalarField magFaceAreas_;
+
+    //- A cell the current particle's sample points may lie in, and the
+    //  range of its faces in facePoint_/faceNormal_ that can reject one
+    struct reachedCell
+    {
+        label cell;
+        label firstFace;
+        label nFaces;
+    };
+
+    //- Work lists, kept between calls (no allocation per particle)
+    mutable DynamicList<reachedCell> reached_;
+    mutable DynamicList<point> facePoint_;
+    mutable DynamicList<vector> faceNormal_;
+    mutable DynamicList<label> neighbours_;
+
+    //- Gather reached_ for a sphere whose centre lies in centreCell
+    void reachCells
+    (
+        const point& centre,
+        const scalar radius,
+        const label centreCell
+    ) const;
+
+    //- The reached cell holding x, or -1 (outside this rank's mesh)
+    inline label reachedCellHolding(const point& x) const
+    {
+        for (const reachedCell& r : reached_)
+        {
+            bool inside = r.nFaces >= 0;
+            const label end = r.firstFace + r.nFaces;
+            for (label f = r.firstFace; inside && f < end; ++f)
+            {
+                inside = ((x - facePoint_[f]) & faceNormal_[f]) <= 0;
+            }
+            if (inside)
+            {
+                return r.cell;
+            }
+        }
+        return -1;
+    }
 
 public:
 
