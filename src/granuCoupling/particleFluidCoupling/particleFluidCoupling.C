@@ -163,6 +163,8 @@ Foam::particleFluidCoupling::particleFluidCoupling
         properties_.getOrDefault<wordList>("pressureDropPatches", wordList())
     ),
     phaseTime_(nPhases, Zero),
+    phaseCpuTime_(nPhases, Zero),
+    phaseCpuStart_(0),
     runStart_(std::chrono::steady_clock::now())
 {
     const word couplingWord
@@ -228,7 +230,9 @@ void Foam::particleFluidCoupling::openLog()
         << "# time[s] particles leftMesh voidFractionFloored"
         << " pressureDrop[Pa]"
         << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
-        << " wallForces[s] wallFluid[s] mappedParticleVolume[m3]" << nl;
+        << " wallForces[s] wallFluid[s] mappedParticleVolume[m3]"
+        << " cpuDEM[s] cpuExchange[s] cpuLocateVoidFraction[s]"
+        << " cpuForces[s] cpuFluid[s]" << nl;
 }
 
 
@@ -324,8 +328,13 @@ void Foam::particleFluidCoupling::checkParticles()
             << " times the largest particle diameter " << largestDiameter
             << " m for voidFractionModel "
             << voidFractionModel_->type() << " in " << propertiesFile_
-            << ": coarsen the mesh (system/blockMeshDict) or choose "
-            << "'divided'" << exit(FatalIOError);
+            << ": coarsen the mesh (system/blockMeshDict)"
+            << (
+                   voidFractionModel_->type() == "centre"
+                 ? " or choose voidFractionModel divided"
+                 : ""
+               )
+            << exit(FatalIOError);
     }
 }
 
@@ -627,6 +636,7 @@ Foam::particleFluidCoupling::momentumSource(volVectorField& U) const
 void Foam::particleFluidCoupling::startPhase()
 {
     phaseStart_ = std::chrono::steady_clock::now();
+    phaseCpuStart_ = std::clock();
 }
 
 
@@ -636,6 +646,7 @@ void Foam::particleFluidCoupling::endPhase(const phase ph)
     (
         std::chrono::steady_clock::now() - phaseStart_
     ).count();
+    phaseCpuTime_[ph] += scalar(std::clock() - phaseCpuStart_)/CLOCKS_PER_SEC;
 }
 
 
@@ -679,9 +690,15 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
         {
             log_() << ' ' << t;
         }
-        log_() << ' ' << mappedParticleVolume_ << endl;
+        log_() << ' ' << mappedParticleVolume_;
+        for (const scalar t : phaseCpuTime_)
+        {
+            log_() << ' ' << t;
+        }
+        log_() << endl;
     }
     phaseTime_ = Zero;
+    phaseCpuTime_ = Zero;
 
     if (runTime.writeTime())
     {

@@ -44,6 +44,7 @@ Description
 #include "Enum.H"
 #include "Time.H"
 #include <chrono>
+#include <ctime>
 
 namespace Foam
 {
@@ -124,9 +125,17 @@ private:
 
     autoPtr<OFstream> log_;
 
+    //- Wall time of each phase in this coupling step [s]
     scalarList phaseTime_;
 
+    //- Processor time of each phase in this coupling step [s]: on a
+    //  shared machine it shows the work a phase does, where the wall time
+    //  also holds the waits for a core
+    scalarList phaseCpuTime_;
+
     std::chrono::steady_clock::time_point phaseStart_;
+
+    std::clock_t phaseCpuStart_;
 
     std::chrono::steady_clock::time_point runStart_;
 
