@@ -16,7 +16,8 @@ sys.path.insert(0, os.path.join(here, "..", "..", "tests", "regression", "lib"))
 from granuChecks import read_case_parameters, read_coupling_log, read_dump
 
 RHO_F, G, RHO_P, HEIGHT = 1.184, 9.81, 385.0, 0.2
-PHASES = ["wallDEM", "wallExchange", "wallLocateVoidFraction", "wallForces", "wallFluid"]
+PHASES = ["DEM", "Exchange", "LocateVoidFraction", "Forces", "Fluid"]
+TARGET = 0.30   # largest share of the coupled time that is not DEM
 
 
 def bed_weight_over_area(case):
@@ -34,8 +35,11 @@ def granu_figures(case):
     log = read_coupling_log(case)
     t = log["time"]
     dp = mean_last(t, log["pressureDrop"] - RHO_F * G * HEIGHT)
-    phases = {p: log[p].sum() for p in PHASES}
-    return t, dp, phases
+    # wall time and processor time of each phase (the machine is shared:
+    # the processor time is the work itself, the wall time adds the waits)
+    phases = {p: log["wall" + p].sum() for p in PHASES}
+    cpu = {p: log["cpu" + p].sum() for p in PHASES} if "cpuDEM" in log else None
+    return t, dp, phases, cpu
 
 
 def clock_time(logfile):
@@ -53,22 +57,44 @@ def dpm_pressure_drop(case):
     return mean_last(t, RHO_F * (p_in - p_out) - RHO_F * G * HEIGHT)
 
 
+def print_split(case, weight):
+    """Per-phase split of one granuFoam run; returns (coupled wall time, dp)."""
+    t, dp, phases, cpu = granu_figures(case)
+    par = read_case_parameters(os.path.join(case, "caseParameters"))
+    steps = len(t)
+    nDem = re.search(r"Coupling every (\d+) DEM steps",
+                     open(os.path.join(case, "log.granuFoam")).read()).group(1)
+    print(f"  coupling every {par['couplingInterval']:g} s ({nDem} DEM steps), "
+          f"{steps} coupling steps ({t[0]:.4g}-{t[-1]:.4g} s):")
+    total = sum(phases.values())
+    cpu_total = sum(cpu.values()) if cpu else None
+    print(f"    {'phase':<20s} {'wall [s]':>9s} {'share':>6s} {'ms/step':>8s}"
+          + (f" {'cpu [s]':>8s} {'share':>6s} {'ms/step':>8s}" if cpu else ""))
+    for p in PHASES:
+        line = f"    {p:<20s} {phases[p]:9.2f} {100 * phases[p] / total:5.1f}% {1e3 * phases[p] / steps:8.2f}"
+        if cpu:
+            line += f" {cpu[p]:8.2f} {100 * cpu[p] / cpu_total:5.1f}% {1e3 * cpu[p] / steps:8.2f}"
+        print(line)
+    for name, split, tot in [("wall", phases, total), ("cpu", cpu, cpu_total)]:
+        if split:
+            share = 1 - split["DEM"] / tot
+            print(f"    not DEM ({name} time): {100 * share:.1f} % of the coupled time "
+                  f"(target <= {100 * TARGET:.0f} %) {'MET' if share <= TARGET else 'NOT MET'}")
+    print(f"    pressure drop (mean of the last half) {dp:.2f} Pa, "
+          f"{100 * (dp / weight - 1):+.1f} % of bed weight/area")
+    print(f"    whole run (incl. pouring and settling the bed in LIGGGHTS): "
+          f"{clock_time(os.path.join(case, 'log.granuFoam')):.1f} s")
+    return total, dp
+
+
 def main(run):
     granu = os.path.join(run, "granuFoam")
     weight, n = bed_weight_over_area(granu)
-    t, dp, phases = granu_figures(granu)
-    total = sum(phases.values())
-    steps = len(t)
-    print(f"granuFoam benchmark: {n} particles, {steps} coupling steps "
-          f"({t[0]:.4g}-{t[-1]:.4g} s), 1 core")
-    for p in PHASES:
-        print(f"  {p[4:]:<22s} {phases[p]:9.2f} s  {100 * phases[p] / total:5.1f} %"
-              f"  {1e3 * phases[p] / steps:8.3f} ms/step")
-    non_dem = 1 - phases["wallDEM"] / total
-    print(f"  not DEM: {100 * non_dem:.1f} % of the coupled time (target <= 30 %)"
-          f" {'MET' if non_dem <= 0.30 else 'NOT MET'}")
-    granu_wall = clock_time(os.path.join(granu, "log.granuFoam"))
-    print(f"  whole run (incl. pouring and settling the bed in LIGGGHTS): {granu_wall:.1f} s")
+    print(f"granuFoam benchmark: {n} particles, 1 core, bed weight/area {weight:.2f} Pa")
+    total, dp = print_split(granu, weight)
+    longRun = os.path.join(run, "granuFoamLongInterval")
+    if os.path.exists(os.path.join(longRun, "log.granuFoam")):
+        print_split(longRun, weight)
 
     dpm = os.path.join(run, "DPMFoam")
     if os.path.exists(os.path.join(dpm, "log.DPMFoam")):
@@ -76,7 +102,7 @@ def main(run):
         dpm_dp = dpm_pressure_drop(dpm)
         print(f"DPMFoam, same particles, mesh, drag law (ErgunWenYu = Gidaspow), "
               f"simulated time, from the settled bed:")
-        print(f"  wall time: granuFoam coupled phase {total:.1f} s, DPMFoam {dpm_wall:.1f} s, "
+        print(f"  wall time: granuFoam coupled phase (coupling every 2e-4 s) {total:.1f} s, DPMFoam {dpm_wall:.1f} s, "
               f"ratio DPMFoam/granuFoam {dpm_wall / total:.2f}")
         print(f"  pressure drop (mean of the last half) vs bed weight/area {weight:.2f} Pa: "
               f"granuFoam {dp:.2f} Pa ({100 * (dp / weight - 1):+.1f} %), "
@@ -90,7 +116,7 @@ def main(run):
         for case in sweep:
             par = read_case_parameters(os.path.join(case, "caseParameters"))
             w, _ = bed_weight_over_area(case)
-            tt, dd, ph = granu_figures(case)
+            tt, dd, ph, _ = granu_figures(case)
             cost, err = sum(ph.values()), abs(dd / w - 1)
             cell = 1e3 * par["width"] / par["nCellsWide"]
             points.append((os.path.basename(case), par["couplingInterval"], cell, cost, err))
