@@ -34,7 +34,17 @@ fresh_case adjustTimeStep && sed -i 's/^adjustTimeStep .*/adjustTimeStep yes;/' 
 expect_refusal adjustTimeStep "adjustTimeStep yes in" "system/controlDict"
 
 fresh_case smallCells && sed -i 's/^nCellsHigh .*/nCellsHigh 2000;/' "$work/smallCells/caseParameters" && (cd "$work/smallCells" && blockMesh > log.blockMesh 2>&1)
-expect_refusal smallCells "minCellSizeRatio 3" "voidFractionModel centre" "constant/couplingProperties"
+expect_refusal smallCells "minCellSizeRatio 3" "voidFractionModel centre" "constant/couplingProperties" "or choose voidFractionModel divided"
+
+# The same with divided (1.5 diameters): cells of 2.5 um in z, cube root 0.136 mm
+fresh_case smallCellsDivided && sed -i 's/^nCellsHigh .*/nCellsHigh 8000;/' "$work/smallCellsDivided/caseParameters" \
+    && sed -i 's/^voidFractionModel .*/voidFractionModel   divided;/' "$work/smallCellsDivided/constant/couplingProperties" \
+    && (cd "$work/smallCellsDivided" && blockMesh > log.blockMesh 2>&1)
+expect_refusal smallCellsDivided "minCellSizeRatio 1.5" "voidFractionModel divided" "constant/couplingProperties"
+if grep -q "or choose" "$work/smallCellsDivided/log.granuFoam"
+then
+    echo "$label: smallCellsDivided: message suggests another model although divided is selected FAIL"; failures=$((failures + 1))
+fi
 
 fresh_case noCouplingFix && sed -i '/couple\/cfd\/force\/implicit/d' "$work/noCouplingFix/DEM/in.liggghts"
 expect_refusal noCouplingFix "couple/cfd/force/implicit" "DEM/in.liggghts" "demScript"

@@ -1,0 +1,36 @@
+#!/bin/bash
+# group: quick
+# granuFoam's output at write times (the settling-particle case, Re1, cut to
+# 20 coupling steps written every 10): fluid fields, LIGGGHTS restart and
+# dump files at each write time, one coupling.dat line per coupling step,
+# one progress line per write. References: the counts that endTime, deltaT
+# and the write interval give, and the one particle of the case.
+command -v granuFoam >/dev/null || { echo "output: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
+work="$(mktemp -d)" || exit 1
+trap 'rm -rf "$work"' EXIT
+tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/settlingParticle"
+case="$work/case"
+cp -r "$tutorial/case" "$case" && cp "$tutorial/parameters/Re1" "$case/caseParameters" && mkdir -p "$case/DEM/post" || exit 1
+# couplingInterval 1e-4 s: 20 steps, written every 10
+sed -i 's/^endTime .*/endTime 0.002;/' "$case/caseParameters"
+sed -i 's/^writeInterval .*/writeInterval   10;/' "$case/system/controlDict"
+(cd "$case" && blockMesh > log.blockMesh 2>&1 && granuFoam > log.granuFoam 2>&1) || { echo "output: granuFoam failed"; tail -15 "$case/log.granuFoam"; exit 1; }
+
+failures=0
+check() {
+    # check <what> <measured> <reference>
+    if [ "$2" = "$3" ]; then echo "output: $1: measured $2, reference $3 PASS"
+    else echo "output: $1: measured $2, reference $3 FAIL"; failures=$((failures + 1)); fi
+}
+for t in 0.001 0.002
+do
+    check "fluid fields U p voidFraction at t = $t" "$(ls "$case/$t" 2>/dev/null | grep -cx 'U\|p\|voidFraction')" 3
+    check "LIGGGHTS restart at t = $t" "$([ -s "$case/DEM/post/restart.$t" ] && echo present || echo missing)" present
+    # dump: the ITEM: NUMBER OF ATOMS line is followed by the count
+    check "particles in DEM/post/dump.$t" "$(sed -n '/ITEM: NUMBER OF ATOMS/{n;p;}' "$case/DEM/post/dump.$t" 2>/dev/null)" 1
+done
+check "coupling.dat lines (one per coupling step)" "$(grep -vc '^#' "$case/postProcessing/granuFoam/0/coupling.dat")" 20
+check "progress lines (one per write)" "$(grep -c '^Progress: t = .* s of 0.002 s, wall .* s, about .* s to go' "$case/log.granuFoam")" 2
+
+[ "$failures" -eq 0 ] && echo "output: PASSED" || echo "output: FAILED ($failures)"
+exit "$failures"
