@@ -32,5 +32,21 @@ done
 check "coupling.dat lines (one per coupling step)" "$(grep -vc '^#' "$case/postProcessing/granuFoam/0/coupling.dat")" 20
 check "progress lines (one per write)" "$(grep -c '^Progress: t = .* s of 0.002 s, wall .* s, about .* s to go' "$case/log.granuFoam")" 2
 
+# The void-fraction floor, counted: the same case with voidFractionMin
+# 0.9999 above the particle's cell's 1 - (pi/6) (0.1 mm)^3/(1 mm)^3 = 0.99948,
+# so one cell is floored at each of the 21 exchanges (the one before the
+# first step and one per step), and the written field holds the floor.
+floor="$work/floor"
+cp -r "$tutorial/case" "$floor" && cp "$case/caseParameters" "$floor/" && mkdir -p "$floor/DEM/post" || exit 1
+sed -i 's/^writeInterval .*/writeInterval   10;/' "$floor/system/controlDict"
+echo "voidFractionMin 0.9999;" >> "$floor/constant/couplingProperties"
+(cd "$floor" && blockMesh > log.blockMesh 2>&1 && granuFoam > log.granuFoam 2>&1) || { echo "output: granuFoam failed (floor)"; tail -15 "$floor/log.granuFoam"; exit 1; }
+check "floored cells, cumulative (column 4 of the last coupling.dat line)" "$(tail -1 "$floor/postProcessing/granuFoam/0/coupling.dat" | awk '{print $4}')" 21
+check "floor warnings in the log" "$(grep -c 'cell(s) with void fraction below voidFractionMin 0.9999' "$floor/log.granuFoam")" 21
+check "smallest void fraction written at t = 0.002" "$(python3 -c "
+import sys; sys.path.insert(0, '$GRANU_PROJECT_DIR/tests/regression/lib')
+from granuChecks import read_internal_scalar
+print(min(read_internal_scalar('$floor/0.002/voidFraction')))")" 0.9999
+
 [ "$failures" -eq 0 ] && echo "output: PASSED" || echo "output: FAILED ($failures)"
 exit "$failures"
