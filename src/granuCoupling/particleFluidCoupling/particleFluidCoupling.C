@@ -156,7 +156,7 @@ Foam::particleFluidCoupling::particleFluidCoupling
     nDemSteps_(0),
     nLeftMesh_(0),
     nFloored_(0),
-    nChecked_(0),
+    largestCheckedTag_(0),
     mappedParticleVolume_(0),
     pressureDropPatches_
     (
@@ -291,11 +291,14 @@ void Foam::particleFluidCoupling::checkTimeSteps(const Time& runTime)
 
 void Foam::particleFluidCoupling::checkParticles()
 {
-    if (particles_.size() <= nChecked_)
+    // LIGGGHTS gives inserted particles tags above all earlier ones: a
+    // larger tag means new particles, even when as many have been removed
+    const label largestTag = particles_.size() ? max(particles_.tag) : 0;
+    if (largestTag <= largestCheckedTag_)
     {
         return;
     }
-    nChecked_ = particles_.size();
+    largestCheckedTag_ = largestTag;
 
     const fileName script(properties_.get<fileName>("demScript"));
     const scalar demStep = exchange_->demTimeStep();

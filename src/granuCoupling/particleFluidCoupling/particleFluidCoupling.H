@@ -114,8 +114,8 @@ private:
 
     label nFloored_;
 
-    //- Particle count at the last particle checks
-    label nChecked_;
+    //- Largest DEM tag at the last particle checks
+    label largestCheckedTag_;
 
     //- Particle volume mapped to the cells before the floor [m3]
     scalar mappedParticleVolume_;
