@@ -50,7 +50,7 @@ def clock_time(logfile):
 def dpm_pressure_drop(case):
     def series(name):
         path = glob.glob(os.path.join(case, "postProcessing", name, "*", "surfaceFieldValue.dat"))[0]
-        data = np.loadtxt(path, comments="#")
+        data = np.loadtxt(path, comments="#", ndmin=2)
         return data[:, 0], data[:, 1]
     t, p_in = series("pressureInlet")
     _, p_out = series("pressureOutlet")
