@@ -49,6 +49,9 @@ fi
 fresh_case noCouplingFix && sed -i '/couple\/cfd\/force\/implicit/d' "$work/noCouplingFix/DEM/in.liggghts"
 expect_refusal noCouplingFix "couple/cfd/force/implicit" "DEM/in.liggghts" "demScript"
 
+fresh_case noAtomMap && sed -i '/^atom_modify/d' "$work/noAtomMap/DEM/in.liggghts"
+expect_refusal noAtomMap "DEM/in.liggghts" "atom_modify map array"
+
 fresh_case noScript && sed -i 's|^demScript .*|demScript "DEM/in.missing";|' "$work/noScript/constant/couplingProperties"
 expect_refusal noScript "DEM/in.missing" "demScript" "couplingProperties"
 
