@@ -174,13 +174,15 @@ Foam::particleFluidCoupling::particleFluidCoupling
     ),
     watchdog_(properties_, propertiesFile_),
     nFloored_(restartPointAtStart_.getOrDefault<label>("voidFractionFloored", 0)),
-    nChecked_(0),
+    largestCheckedTag_(0),
     mappedParticleVolume_(0),
     pressureDropPatches_
     (
         properties_.getOrDefault<wordList>("pressureDropPatches", wordList())
     ),
     phaseTime_(nPhases, Zero),
+    phaseCpuTime_(nPhases, Zero),
+    phaseCpuStart_(0),
     runStart_(std::chrono::steady_clock::now())
 {
     const word couplingWord
@@ -246,7 +248,9 @@ void Foam::particleFluidCoupling::openLog()
         << "# time[s] particles leftMesh voidFractionFloored"
         << " pressureDrop[Pa]"
         << " wallDEM[s] wallExchange[s] wallLocateVoidFraction[s]"
-        << " wallForces[s] wallFluid[s] mappedParticleVolume[m3]" << nl;
+        << " wallForces[s] wallFluid[s] mappedParticleVolume[m3]"
+        << " cpuDEM[s] cpuExchange[s] cpuLocateVoidFraction[s]"
+        << " cpuForces[s] cpuFluid[s]" << nl;
 }
 
 
@@ -305,11 +309,14 @@ void Foam::particleFluidCoupling::checkTimeSteps(const Time& runTime)
 
 void Foam::particleFluidCoupling::checkParticles()
 {
-    if (particles_.size() <= nChecked_)
+    // LIGGGHTS gives inserted particles tags above all earlier ones: a
+    // larger tag means new particles, even when as many have been removed
+    const label largestTag = particles_.size() ? max(particles_.tag) : 0;
+    if (largestTag <= largestCheckedTag_)
     {
         return;
     }
-    nChecked_ = particles_.size();
+    largestCheckedTag_ = largestTag;
 
     const fileName script(properties_.get<fileName>("demScript"));
     const scalar demStep = exchange_->demTimeStep();
@@ -342,8 +349,13 @@ void Foam::particleFluidCoupling::checkParticles()
             << " times the largest particle diameter " << largestDiameter
             << " m for voidFractionModel "
             << voidFractionModel_->type() << " in " << propertiesFile_
-            << ": coarsen the mesh (system/blockMeshDict) or choose "
-            << "'divided'" << exit(FatalIOError);
+            << ": coarsen the mesh (system/blockMeshDict)"
+            << (
+                   voidFractionModel_->type() == "centre"
+                 ? " or choose voidFractionModel divided"
+                 : ""
+               )
+            << exit(FatalIOError);
     }
 }
 
@@ -649,6 +661,7 @@ Foam::particleFluidCoupling::momentumSource(volVectorField& U) const
 void Foam::particleFluidCoupling::startPhase()
 {
     phaseStart_ = std::chrono::steady_clock::now();
+    phaseCpuStart_ = std::clock();
 }
 
 
@@ -658,6 +671,7 @@ void Foam::particleFluidCoupling::endPhase(const phase ph)
     (
         std::chrono::steady_clock::now() - phaseStart_
     ).count();
+    phaseCpuTime_[ph] += scalar(std::clock() - phaseCpuStart_)/CLOCKS_PER_SEC;
 }
 
 
@@ -701,9 +715,15 @@ void Foam::particleFluidCoupling::write(const volScalarField& p)
         {
             log_() << ' ' << t;
         }
-        log_() << ' ' << mappedParticleVolume_ << endl;
+        log_() << ' ' << mappedParticleVolume_;
+        for (const scalar t : phaseCpuTime_)
+        {
+            log_() << ' ' << t;
+        }
+        log_() << endl;
     }
     phaseTime_ = Zero;
+    phaseCpuTime_ = Zero;
 
     if (runTime.writeTime())
     {

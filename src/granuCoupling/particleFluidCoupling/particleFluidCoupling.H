@@ -45,6 +45,7 @@ Description
 #include "Enum.H"
 #include "Time.H"
 #include <chrono>
+#include <ctime>
 
 namespace Foam
 {
@@ -123,8 +124,8 @@ private:
 
     label nFloored_;
 
-    //- Particle count at the last particle checks
-    label nChecked_;
+    //- Largest DEM tag at the last particle checks
+    label largestCheckedTag_;
 
     //- Particle volume mapped to the cells before the floor [m3]
     scalar mappedParticleVolume_;
@@ -134,9 +135,17 @@ private:
 
     autoPtr<OFstream> log_;
 
+    //- Wall time of each phase in this coupling step [s]
     scalarList phaseTime_;
 
+    //- Processor time of each phase in this coupling step [s]: on a
+    //  shared machine it shows the work a phase does, where the wall time
+    //  also holds the waits for a core
+    scalarList phaseCpuTime_;
+
     std::chrono::steady_clock::time_point phaseStart_;
+
+    std::clock_t phaseCpuStart_;
 
     std::chrono::steady_clock::time_point runStart_;
 
