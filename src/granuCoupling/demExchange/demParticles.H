@@ -15,6 +15,7 @@ Description
 #define demParticles_H
 
 #include "labelList.H"
+#include "boolList.H"
 #include "vectorField.H"
 #include "scalarField.H"
 #include "mathematicalConstants.H"
@@ -26,6 +27,9 @@ struct demParticles
 {
     //- DEM tag (1-based LIGGGHTS atom id)
     labelList tag;
+
+    //- DEM atom type (material), 1-based
+    labelList type;
 
     //- Centre position [m]
     vectorField position;
@@ -42,6 +46,37 @@ struct demParticles
     label size() const
     {
         return tag.size();
+    }
+
+    //- Resize every per-particle list
+    void setSize(const label n)
+    {
+        tag.setSize(n);
+        type.setSize(n);
+        position.setSize(n);
+        velocity.setSize(n);
+        radius.setSize(n);
+        cell.setSize(n);
+    }
+
+    //- Keep the entries i with keep[i], in order
+    void keepOnly(const boolList& keep)
+    {
+        label m = 0;
+        forAll(keep, i)
+        {
+            if (keep[i])
+            {
+                tag[m] = tag[i];
+                type[m] = type[i];
+                position[m] = position[i];
+                velocity[m] = velocity[i];
+                radius[m] = radius[i];
+                cell[m] = cell[i];
+                ++m;
+            }
+        }
+        setSize(m);
     }
 
     scalar volume(const label i) const

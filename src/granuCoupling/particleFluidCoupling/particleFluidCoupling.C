@@ -452,24 +452,7 @@ void Foam::particleFluidCoupling::locateParticles()
     {
         keep[i] = false;
     }
-    label m = 0;
-    forAll(keep, i)
-    {
-        if (keep[i])
-        {
-            particles_.tag[m] = particles_.tag[i];
-            particles_.position[m] = particles_.position[i];
-            particles_.velocity[m] = particles_.velocity[i];
-            particles_.radius[m] = particles_.radius[i];
-            particles_.cell[m] = particles_.cell[i];
-            ++m;
-        }
-    }
-    particles_.tag.setSize(m);
-    particles_.position.setSize(m);
-    particles_.velocity.setSize(m);
-    particles_.radius.setSize(m);
-    particles_.cell.setSize(m);
+    particles_.keepOnly(keep);
 }
 
 

@@ -92,7 +92,7 @@ public:
     //- Advance the DEM by nSteps of its own time step
     virtual void run(const label nSteps) = 0;
 
-    //- Fill particles (tag, position in the primary periodic image,
+    //- Fill particles (tag, type, position in the primary periodic image,
     //  velocity, radius; cell is left -1)
     virtual void receive(demParticles& particles) = 0;
 

@@ -339,12 +339,22 @@ void Foam::demExchanges::liggghtsGlobalArrays::receive(demParticles& particles)
     {
         if (radius_[t][0] > 0) ++n;
     }
-    particles.tag.setSize(n);
-    particles.position.setSize(n);
-    particles.velocity.setSize(n);
-    particles.radius.setSize(n);
-    particles.cell.setSize(n);
+    particles.setSize(n);
     particles.cell = -1;
+
+    // Types: each DEM rank knows its own atoms', summed over the ranks
+    atomType_.setSize(maxTag);
+    atomType_ = 0;
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+    for (int i = 0; i < atom.nlocal; ++i)
+    {
+        atomType_[atom.tag[i] - 1] = atom.type[i];
+    }
+    MPI_Allreduce
+    (
+        MPI_IN_PLACE, atomType_.data(), atomType_.size(), MPI_INT, MPI_SUM,
+        demComm_
+    );
 
     // LIGGGHTS maps atoms back into a periodic box only when it rebuilds
     // its neighbour lists; the mesh holds the primary image only.
@@ -356,6 +366,7 @@ void Foam::demExchanges::liggghtsGlobalArrays::receive(demParticles& particles)
         if (radius_[t][0] > 0)
         {
             particles.tag[n] = t + 1;
+            particles.type[n] = atomType_[t];
             for (direction d = 0; d < 3; ++d)
             {
                 double& x = position_[t][d];

@@ -38,6 +38,7 @@ Description
 #define liggghtsGlobalArrays_H
 
 #include "demExchange.H"
+#include "labelList.H"
 #include <mpi.h>
 
 namespace LAMMPS_NS
@@ -80,6 +81,9 @@ class liggghtsGlobalArrays
     double** position_;
     double** velocity_;
     double** radius_;
+
+    //- Atom type by tag (gathered over the DEM ranks)
+    labelList atomType_;
     double** implicitCoefficient_;
     double** fluidVelocity_;
     double** explicitForce_;
