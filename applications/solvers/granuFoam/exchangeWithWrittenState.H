@@ -1,8 +1,9 @@
 // Void fraction, particle forces and heat flows from the state that a
 // restart point holds (particles, U, p, phi, T) and nothing else: done at
 // start-up and after every write, so that a resumed run goes on exactly as
-// the run that wrote the restart point.
-coupling.exchange(U, p, nu, voidFractionPhi);
+// the run that wrote the restart point. These particles were exchanged
+// (their floored cells counted) just before.
+coupling.exchange(U, p, nu, voidFractionPhi, false);
 #include "updateVoidFractionFlux.H"
 if (heatTransfer)
 {

@@ -62,9 +62,10 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
     scalar continuityError = 0;
 
-    // Void fraction at start (the face flux of the fluid phase needs it),
+    // Void fraction at start (the face flux of the fluid phase needs it;
+    // a resumed run's particles were counted by the run that wrote them),
     // then the fluid forces for the first DEM interval
-    coupling.exchange(U, p, nu, voidFractionPhi);
+    coupling.exchange(U, p, nu, voidFractionPhi, !coupling.resumed());
     #include "updateVoidFractionFlux.H"
     #include "exchangeWithWrittenState.H"
     // Keep the void fraction's old time from now on: the exchange changes

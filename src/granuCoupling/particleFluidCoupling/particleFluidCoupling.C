@@ -456,7 +456,7 @@ void Foam::particleFluidCoupling::locateParticles()
 }
 
 
-void Foam::particleFluidCoupling::updateVoidFraction()
+void Foam::particleFluidCoupling::updateVoidFraction(const bool countFloor)
 {
     scalarField particleVolume(mesh_.nCells(), Zero);
     voidFractionModel_->particleVolume(particles_, particleVolume);
@@ -476,7 +476,7 @@ void Foam::particleFluidCoupling::updateVoidFraction()
         }
     }
     reduce(nFloored, sumOp<label>());
-    if (nFloored)
+    if (nFloored && countFloor)
     {
         WarningInFunction
             << nFloored << " cell(s) with void fraction below "
@@ -484,7 +484,10 @@ void Foam::particleFluidCoupling::updateVoidFraction()
             << propertiesFile_ << ") set to it at time "
             << mesh_.time().timeName() << endl;
     }
-    nFloored_ += nFloored;
+    if (countFloor)
+    {
+        nFloored_ += nFloored;
+    }
     voidFraction_.correctBoundaryConditions();
 }
 
@@ -612,7 +615,8 @@ void Foam::particleFluidCoupling::exchange
     const volVectorField& U,
     const volScalarField& p,
     const volScalarField& nu,
-    const surfaceScalarField& voidFractionPhi
+    const surfaceScalarField& voidFractionPhi,
+    const bool countFloor
 )
 {
     startPhase();
@@ -626,7 +630,7 @@ void Foam::particleFluidCoupling::exchange
     startPhase();
     locateParticles();
     checkParticles();
-    updateVoidFraction();
+    updateVoidFraction(countFloor);
     endPhase(locateTime);
 
     startPhase();

@@ -161,7 +161,9 @@ private:
 
         void locateParticles();
 
-        void updateVoidFraction();
+        //- Map the particles' volume; count and warn about floored cells
+        //  if countFloor
+        void updateVoidFraction(const bool countFloor);
 
         void computeForces
         (
@@ -218,14 +220,23 @@ public:
     void evolveParticles();
 
     //- Particle state to the fluid, forces to the DEM
-    //  (voidFractionPhi: fluid-phase volume flux of the last fluid solve)
+    //  (voidFractionPhi: fluid-phase volume flux of the last fluid solve).
+    //  countFloor false: an exchange repeated for particles already
+    //  exchanged (floored cells counted then)
     void exchange
     (
         const volVectorField& U,
         const volScalarField& p,
         const volScalarField& nu,
-        const surfaceScalarField& voidFractionPhi
+        const surfaceScalarField& voidFractionPhi,
+        const bool countFloor = true
     );
+
+    //- True if the run resumed from a restart point
+    bool resumed() const
+    {
+        return restartPointAtStart_.found("demRestart");
+    }
 
     //- Momentum the particles exchange with the fluid (kinematic, per
     //  volume): explicit part minus the implicit drag on U

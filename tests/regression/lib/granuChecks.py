@@ -43,7 +43,20 @@ def gidaspow_coefficient(eps, d, slip, rho, mu):
     return beta * V / (1 - eps)
 
 
-def settling_ode(d, rho_p, rho_f, mu, eps, g, t_end, dt=1e-5):
+def difelice_coefficient(eps, d, slip, rho, mu):
+    """K [kg/s] of F = K (u_f - v) for one particle, Di Felice (1994):
+    F = C_D rho |w| w (pi d^2/8) eps^(2 - chi), C_D = (0.63 + 4.8/sqrt(Re))^2
+    (Dallavalle), chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2)."""
+    Re = max(eps * rho * d * slip / mu, 1e-300)
+    cd = (0.63 + 4.8 / math.sqrt(Re))**2
+    chi = 3.7 - 0.65 * math.exp(-0.5 * (1.5 - math.log10(Re))**2)
+    return 0.5 * cd * slip * rho * math.pi / 4 * d**2 * eps**(2 - chi)
+
+
+DRAG_COEFFICIENTS = {"Gidaspow": gidaspow_coefficient, "DiFelice": difelice_coefficient}
+
+
+def settling_ode(d, rho_p, rho_f, mu, eps, g, t_end, dt=1e-5, coefficient=gidaspow_coefficient):
     """Vertical velocity history v(t) of a sphere released from rest in
     still fluid: m dv/dt = -(m - rho_f V) g - K(|v|) v (RK4)."""
     V = math.pi / 6 * d**3
@@ -51,7 +64,7 @@ def settling_ode(d, rho_p, rho_f, mu, eps, g, t_end, dt=1e-5):
     weight = (rho_p - rho_f) * V * g
 
     def accel(v):
-        return (-weight - gidaspow_coefficient(eps, d, abs(v), rho_f, mu) * v) / m
+        return (-weight - coefficient(eps, d, abs(v), rho_f, mu) * v) / m
 
     n = int(round(t_end / dt))
     t = np.linspace(0, n * dt, n + 1)
@@ -65,15 +78,15 @@ def settling_ode(d, rho_p, rho_f, mu, eps, g, t_end, dt=1e-5):
     return t, v
 
 
-def terminal_velocity(d, rho_p, rho_f, mu, eps, g):
-    """Speed at which the Gidaspow drag balances the buoyant weight (bisection)."""
+def terminal_velocity(d, rho_p, rho_f, mu, eps, g, coefficient=gidaspow_coefficient):
+    """Speed at which the drag balances the buoyant weight (bisection)."""
     weight = (rho_p - rho_f) * math.pi / 6 * d**3 * g
     lo, hi = 0.0, 1.0
-    while gidaspow_coefficient(eps, d, hi, rho_f, mu) * hi < weight:
+    while coefficient(eps, d, hi, rho_f, mu) * hi < weight:
         hi *= 2
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if gidaspow_coefficient(eps, d, mid, rho_f, mu) * mid < weight:
+        if coefficient(eps, d, mid, rho_f, mu) * mid < weight:
             lo = mid
         else:
             hi = mid
