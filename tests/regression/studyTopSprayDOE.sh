@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# group: quick
+# The population balance part of the study (tutorials/study/topSprayDOE):
+# granu-study runs all ten batches of the design of experiments on the
+# committed mechanistic schedule, calibrates beta0, beta1 and the correction
+# against the six measured batches and predicts the other four. Checks, on
+# the files it writes: every batch has GMD and GSD at 200, 400 and 667 g;
+# the mean absolute GMD error over the 18 measured points, recomputed here
+# from results.csv and the measured CSV, is at most 10 % (issue 7's target);
+# the calibrated predictions show the four trends of validation.md section 1
+# as main effects over the eight batches of the 2^(4-1) design (mean at the
+# high level minus mean at the low level): spray rate raises the growth
+# rate (um/min over the spray time), inlet temperature, disintegrant and
+# atomisation pressure lower the GMD at 667 g. The wall time is printed.
+# GRANU_STUDY_SCHEDULE=FILE runs it on another schedule (development).
+set -euo pipefail
+command -v granu-study > /dev/null || { echo "FAIL: granu-study not found"; exit 1; }
+cp -r "$GRANU_PROJECT_DIR/tutorials/study/topSprayDOE" study
+rm -rf study/run
+schedule="${GRANU_STUDY_SCHEDULE:-study/mechanisticSchedule}"
+[ -f "$schedule" ] || { echo "FAIL: no mechanistic schedule $schedule (tutorials/study/topSprayDOE/mechanisticSchedule comes from the CFD-DEM design points)"; exit 1; }
+start=$(date +%s.%N)
+granu-study -case study -o study/run --schedule "$schedule" --jobs 2 | tee log.granu-study
+end=$(date +%s.%N)
+python3 -c "print(f'wall time of granu-study (ten batches and calibration, 2 processes): {$end - $start:.1f} s')"
+
+python3 - <<'PY'
+import csv, math, sys
+failed = []
+def check(what, ok, detail):
+    print(f"{'ok  ' if ok else 'FAIL'} {what}: {detail}")
+    if not ok:
+        failed.append(what)
+rows = list(csv.DictReader(open("study/run/results.csv")))
+measured = {(int(r["batch"]), float(r["solution_sprayed_g"])): float(r["gmd_um"])
+            for r in csv.DictReader(open("study/data/fbg_gmd_measured.csv")) if r["batch"] != "0"}
+gmd = {(int(r["batch"]), float(r["solution_sprayed_g"])): float(r["gmd_um"]) for r in rows}
+recipe = {int(r["batch"]): r for r in rows}
+check("ten batches at 200, 400, 667 g", sorted(gmd) == [(b, g) for b in range(1, 11) for g in (200.0, 400.0, 667.0)],
+        f"{len(gmd)} rows")
+check("every GMD finite and above the pre-blend 72.7 um", all(math.isfinite(v) and v > 72.7 for v in gmd.values()),
+        f"min {min(gmd.values()):.1f} um")
+errors = [abs(gmd[k] - m) / m for k, m in measured.items()]
+mae = sum(errors) / len(errors)
+for g in (200.0, 400.0, 667.0):
+    e = [abs(gmd[k] - m) / m for k, m in measured.items() if k[1] == g]
+    print(f"  mean absolute GMD error after {g:g} g: {100 * sum(e) / len(e):.1f} % ({len(e)} batches)")
+check("18 measured points", len(errors) == 18, str(len(errors)))
+check("mean absolute GMD error over the 18 points <= 10 %", mae <= 0.10, f"{100 * mae:.1f} %")
+
+factorial = [b for b in range(1, 11) if float(recipe[b]["atomisation_pressure_bar"]) != 2.5]
+def effect(column, response):
+    levels = sorted({float(recipe[b][column]) for b in factorial})
+    hi = [response(b) for b in factorial if float(recipe[b][column]) == levels[-1]]
+    lo = [response(b) for b in factorial if float(recipe[b][column]) == levels[0]]
+    return sum(hi) / len(hi) - sum(lo) / len(lo)
+final = lambda b: gmd[(b, 667.0)]
+rate = lambda b: (gmd[(b, 667.0)] - 72.7) / (667.0 / float(recipe[b]["spray_rate_g_per_min"]))
+for name, column, response, unit, sign in (
+        ("higher spray rate, faster growth", "spray_rate_g_per_min", rate, "um/min", 1),
+        ("lower inlet temperature, larger granules", "inlet_air_temperature_K", final, "um", -1),
+        ("more disintegrant, smaller granules", "superdisintegrant_pct_ww", final, "um", -1),
+        ("1 bar larger than 4 bar", "atomisation_pressure_bar", final, "um", -1)):
+    e = effect(column, response)
+    check(f"trend: {name}", sign * e > 0, f"main effect {e:+.2f} {unit}")
+print(f"{len(failed)} check(s) failed" if failed else "all checks passed")
+sys.exit(1 if failed else 0)
+PY

@@ -1,0 +1,245 @@
+"""granu-study without granulePBM: the optimiser on problems with known
+answers, the Jacobian's chain rule against plain finite differences, the
+schedule averages against hand-computed values, the case files it writes,
+and its refusals of bad input."""
+
+import math
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from granutools import foam_dict, study
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = ROOT / "tutorials" / "study" / "topSprayDOE"
+# A schedule of granulePBM's format already in the tree (hand-written, six points).
+SCHEDULE = ROOT / "tutorials" / "pbm" / "fluidBedBatch2" / "constant" / "mechanisticSchedule"
+
+
+# ------------------------------------------------------------ least squares
+
+def decay_problem(truth, t):
+    a, b, c = truth
+    y = a * np.exp(-b * t) + c
+
+    def residuals(x):
+        return x[0] * np.exp(-x[1] * t) + x[2] - y
+
+    def both(x):
+        e = np.exp(-x[1] * t)
+        return residuals(x), np.column_stack([e, -x[0] * t * e, np.ones_like(t)])
+    return residuals, both
+
+
+def test_least_squares_recovers_known_parameters():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=100)
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], rtol=0, atol=1e-6)
+    assert res["cost"] < 1e-12
+
+
+def test_least_squares_respects_bounds_and_fixed_parameters():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    # c held at 0.4 (fixed); b may not exceed 1.0: the answer sits on the bound
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.4], [-10, -10, 0.4], [10, 1.0, 0.4],
+                              [True, True, False], tolerance=1e-12, max_iterations=100)
+    assert res["x"][2] == 0.4
+    assert res["x"][1] == pytest.approx(1.0, abs=1e-12)
+    # with b = 1 and c = 0.4, the best a is the linear least-squares value
+    e = np.exp(-t)
+    y = 2.5 * np.exp(-1.3 * t)
+    assert res["x"][0] == pytest.approx(float(e @ y / (e @ e)), rel=1e-6)
+
+
+def test_least_squares_treats_a_failed_model_as_a_rejected_step():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+
+    def fragile(x):   # the model "fails" for b > 2, as a stiff granulePBM run would
+        return None if x[1] > 2 else residuals(x)
+    res = study.least_squares(both, fragile, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=100)
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], atol=1e-6)
+
+
+# ---------------------------------------- the Jacobian through theta_cf
+
+class FakeRunner:
+    """GMD at the samples as a smooth function of beta0 theta and beta1/theta
+    only, the structure a constant-theta_cf granulePBM run has."""
+
+    def __init__(self, inputs):
+        self.inputs = inputs
+        self.centre = np.mean(list(inputs.values()), axis=0)
+
+    def run(self, jobs):
+        out = []
+        for _, b, x, d0, d1 in jobs:
+            theta = study.correction(np.asarray(x), self.inputs[b], self.centre)
+            a = math.log(10 ** (x[0] + d0) * theta)
+            c = math.log(10 ** (x[1] + d1) / theta)
+            gmd = np.array([100 + 30 * a + 2 * a * a - 5 * c, 150 + 40 * a - 8 * c + c * a, 200 + 50 * a - 12 * c])
+            out.append((gmd, np.ones(3)))
+        return out
+
+
+def test_chain_rule_jacobian_matches_finite_differences_in_every_parameter(tmp_path):
+    inputs = {1: np.array([1.0, 10, 1.2, 5.6]), 2: np.array([1.0, 5, 1.1, 2.8]), 5: np.array([4.0, 10, 3.5, 5.6])}
+    measured = {b: {g: (250.0 + b, 1.5) for g in (200.0, 400.0, 667.0)} for b in inputs}
+    h = 1e-6
+    problem = study.Calibration(FakeRunner(inputs), measured, [1, 2, 5], [200.0, 400.0, 667.0], h, str(tmp_path))
+    x = np.array([0.9, 6.0, -0.2, 0.05, -0.3, 0.1])
+    r, J = problem.residuals_and_jacobian(x)
+    assert np.allclose(r, problem.residuals(x), rtol=0, atol=1e-14)
+    for k in range(len(x)):
+        e = np.zeros(len(x))
+        e[k] = 1e-6
+        column = (problem.residuals(x + e) - problem.residuals(x - e)) / 2e-6
+        assert np.allclose(J[:, k], column, rtol=1e-4, atol=1e-8), study.PARAMETERS[k]
+
+
+# ----------------------------------------------------- schedule averages
+
+def synthetic_points():
+    """value = flow / 10 + (T - 303) / 4 at four points: bilinear, so exact."""
+    points = {}
+    for flow in (80.0, 130.0):
+        for t in (303.0, 323.0):
+            points[f"Q{flow:g}_T{t:g}"] = {"airFlow": flow, "inletTemperature": t, "v": flow / 10 + (t - 303) / 4}
+    return points
+
+
+def test_flow_steps_follow_the_ramp_and_add_up_to_the_solution():
+    rule = {"initialFlow": 80.0, "increasePer100g": 10.0, "minFlow": 80.0, "maxFlow": 130.0, "updateEvery": 100.0}
+    steps = study.flow_steps(rule, 667.0)
+    assert [f for f, _ in steps] == [80, 90, 100, 110, 120, 130, 130]
+    assert sum(w for _, w in steps) == pytest.approx(667.0, abs=1e-12)
+    assert steps[-1][1] == pytest.approx(67.0, abs=1e-12)
+
+
+def test_ramp_mean_is_the_gram_weighted_mean_of_the_interpolated_schedule():
+    rule = {"initialFlow": 80.0, "increasePer100g": 10.0, "minFlow": 80.0, "maxFlow": 130.0, "updateEvery": 100.0}
+    points = synthetic_points()
+    assert study.schedule_value(points, lambda p: p["v"], 105.0, 313.0) == pytest.approx(10.5 + 2.5, abs=1e-12)
+    # outside the design points the nearest is held
+    assert study.schedule_value(points, lambda p: p["v"], 150.0, 333.0) == pytest.approx(13 + 5, abs=1e-12)
+    flows_mean = (80 + 90 + 100 + 110 + 120) * 100 / 667 + 130 * 167 / 667
+    got = study.ramp_mean(points, lambda p: p["v"], rule, 667.0, 313.0)
+    assert got == pytest.approx(flows_mean / 10 + 2.5, rel=1e-12)
+
+
+def test_initial_shares_balance_the_transfer_rates():
+    points = {"P": {"airFlow": 80.0, "inletTemperature": 303.0,
+                    "top": {"transferRate": {"bottom": [1.3, 9.0]}},
+                    "bottom": {"transferRate": {"top": [0.5, 9.0]}}}}
+    shares = study.initial_shares(points, ["top", "bottom"], 80.0, 303.0, "schedule")
+    # steady state: N_top psi_top->bottom = N_bottom psi_bottom->top
+    assert shares["top"] / shares["bottom"] == pytest.approx(0.5 / 1.3, rel=1e-12)
+    assert shares["top"] + shares["bottom"] == pytest.approx(1.0, rel=1e-12)
+
+
+def test_correction_is_one_at_the_centre_and_log_linear():
+    centre = np.array([2.5, 7.5, 2.0, 3.0])
+    k = np.array([0.0, 0.0, -0.3, 0.2, 0.1, -0.4])
+    assert study.correction(k, centre, centre) == 1.0
+    x = centre + np.array([1.5, -2.5, 1.0, 0.5])
+    assert study.correction(k, x, centre) == pytest.approx(math.exp(-0.3 * 1.5 - 0.2 * 2.5 + 0.1 - 0.2), rel=1e-12)
+
+
+# -------------------------------------------------------------- case files
+
+def test_written_case_has_the_constants_recipe_shares_and_flow_rule(tmp_path):
+    settings = study.read_study(str(STUDY))
+    template = study.read_template(settings["template"])
+    text, points = study.read_schedule(str(SCHEDULE), template["properties"]["compartments"])
+    rule = dict(settings["flowRule"], increasePer100g=7.0)
+    recipe = study.read_doe(settings["doe"])[3]
+    case = tmp_path / "batch3"
+    study.write_case(str(case), template, study.schedule_with_flow_rule(text, rule), recipe, 667.0,
+                     12.5, 3e9, 0.75, {"top": 0.25, "bottom": 0.75})
+    props = foam_dict.read(case / "constant" / "populationBalanceProperties")
+    assert props["aggregation"]["beta0"] == 12.5
+    assert props["breakage"]["beta1"] == 3e9
+    assert props["correction"] == {"model": "constant", "thetaCf": 0.75}
+    # every other entry is the template's
+    for key, value in template["properties"].items():
+        if key not in ("aggregation", "breakage", "correction", "initial"):
+            assert props[key] == value, key
+    total = sum(e[4] for e in template["properties"]["initial"]["bins"])
+    got = {e[0]: e[4] for e in props["initial"]["bins"]}
+    assert got["top"] == pytest.approx(0.25 * total, rel=1e-9)
+    assert got["bottom"] == pytest.approx(0.75 * total, rel=1e-9)
+    r = foam_dict.read(case / "constant" / "recipe")
+    assert r == {"sprayRate": 12.0, "totalSolution": 667.0, "atomisationPressure": 2.5,
+                 "disintegrant": 7.5, "inletTemperature": 313.0}
+    s = foam_dict.read(case / "constant" / "mechanisticSchedule")
+    assert s["flowRule"] == rule
+    assert s["points"] == points
+    assert foam_dict.read(case / "system" / "controlDict") == template["controlDict"]
+
+
+def test_doe_and_measured_data_are_read_as_given():
+    settings = study.read_study(str(STUDY))
+    doe = study.read_doe(settings["doe"])
+    assert sorted(doe) == list(range(1, 11))
+    assert doe[7] == {"inletTemperature": 323.0, "sprayRate": 16.0, "atomisationPressure": 1.0, "disintegrant": 5.0}
+    measured = study.read_measured(settings["measured"])
+    assert sorted(measured) == [1, 2, 5, 6, 7, 9]
+    assert measured[7][667.0] == (462.10, 1.48)
+
+
+def test_sample_interpolates_between_output_rows():
+    series = (np.array([0.0, 180.0, 220.0, 667.0]), np.array([79.0, 100.0, 140.0, 300.0]), np.array([1.0, 1.2, 1.4, 1.5]))
+    gmd, gsd = study.sample(series, [200.0, 667.0])
+    assert gmd.tolist() == [120.0, 300.0]
+    assert gsd[0] == pytest.approx(1.3, abs=1e-12)
+    with pytest.raises(RuntimeError):
+        study.sample((series[0][:3], series[1][:3], series[2][:3]), [667.0])
+
+
+# ------------------------------------------------------------- bad input
+
+def copy_study(tmp_path):
+    folder = tmp_path / "study"
+    shutil.copytree(STUDY, folder, ignore=shutil.ignore_patterns("run", "run*"))
+    shutil.copy(SCHEDULE, folder / "mechanisticSchedule")
+    return folder
+
+
+@pytest.mark.parametrize("edit, words", [
+    (("studyProperties", "totalSolution 667;", "totalSolution 667;\ncolour blue;"), ["studyProperties", "colour"]),
+    (("studyProperties", "kD         { start 0;", "kD         { start 5;"), ["studyProperties", "start"]),
+    (("studyProperties", "samples       (200 400 667);", "samples       (200 400 900);"), ["studyProperties", "samples"]),
+    (("data/fbg_doe.csv", "spray_rate_g_per_min", "spray_rate"), ["fbg_doe.csv", "spray_rate_g_per_min"]),
+    (("data/fbg_doe.csv", "3,40,12,2.5,7.5", "3,40,twelve,2.5,7.5"), ["fbg_doe.csv", "spray_rate_g_per_min", "twelve"]),
+    (("mechanisticSchedule", "particleHeatingRate 1;", "// none"), ["mechanisticSchedule", "particleHeatingRate"]),
+    (("caseTemplate/constant/populationBalanceProperties", "beta0 8.5;", ""), ["populationBalanceProperties", "beta0"]),
+])
+def test_bad_input_names_file_and_key_and_writes_nothing(tmp_path, capsys, edit, words):
+    folder = copy_study(tmp_path)
+    name, old, new = edit
+    path = folder / name
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new, 1))
+    status = study.main(["-case", str(folder), "-o", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert status == 1
+    assert err.startswith("granu-study: input error:")
+    for w in words:
+        assert w in err
+    assert not (tmp_path / "out").exists()
+    assert [p for p in tmp_path.iterdir() if p.name.startswith(".out")] == []
+
+
+def test_missing_schedule_is_refused(tmp_path, capsys):
+    folder = copy_study(tmp_path)
+    os.remove(folder / "mechanisticSchedule")
+    assert study.main(["-case", str(folder), "-o", str(tmp_path / "out")]) == 1
+    assert "mechanisticSchedule: no such file" in capsys.readouterr().err
