@@ -57,6 +57,9 @@ runs at the point itself, which are those of the step just accepted; the columns
 the k's follow exactly by the chain rule. Stops when an accepted step lowers
 the sum of squares by less than `tolerance` (relative), when the step is
 shorter than `tolerance` in every parameter, or after `maxIterations`.
+Each parameter's step is at most its `maxStep`; a run that fails or takes
+longer than `runTimeLimit` seconds (a stiff far-off trial point) rejects
+the step.
 """
 
 import argparse
@@ -193,19 +196,20 @@ def read_study(study_dir):
     if not (s["flowRule"]["updateEvery"] > 0 and s["flowRule"]["minFlow"] <= s["flowRule"]["maxFlow"]):
         raise StudyError(f"{path}: key 'flowRule': needs updateEvery > 0 and minFlow <= maxFlow")
     cal = _require(d, "calibration", path, dict)
-    _allow_only(cal, ("batches", "parameters", "step", "tolerance", "maxIterations"), f"{path}: calibration")
+    _allow_only(cal, ("batches", "parameters", "step", "tolerance", "maxIterations", "runTimeLimit"),
+                f"{path}: calibration")
     c = {"batches": [int(b) for b in _require(cal, "batches", f"{path}: calibration", list)]}
-    for k in ("step", "tolerance", "maxIterations"):
+    for k in ("step", "tolerance", "maxIterations", "runTimeLimit"):
         c[k] = _require(cal, k, f"{path}: calibration")
         if not c[k] > 0:
             raise StudyError(f"{path}: key 'calibration/{k}': must be positive")
     params = _require(cal, "parameters", f"{path}: calibration", dict)
     _allow_only(params, PARAMETERS, f"{path}: calibration/parameters")
-    c["start"], c["lower"], c["upper"], c["free"] = [], [], [], []
+    c["start"], c["lower"], c["upper"], c["free"], c["maxStep"] = [], [], [], [], []
     for p in PARAMETERS:
         where = f"{path}: calibration/parameters/{p}"
         entry = _require(params, p, f"{path}: calibration/parameters", dict)
-        _allow_only(entry, ("start", "min", "max", "fixed"), where)
+        _allow_only(entry, ("start", "min", "max", "maxStep", "fixed"), where)
         start = _require(entry, "start", where)
         fixed = entry.get("fixed", "no")
         if fixed not in ("yes", "no"):
@@ -217,6 +221,9 @@ def read_study(study_dir):
         c["lower"].append(low)
         c["upper"].append(high)
         c["free"].append(fixed == "no")
+        c["maxStep"].append(_require(entry, "maxStep", where))
+        if not c["maxStep"][-1] > 0:
+            raise StudyError(f"{where}: key 'maxStep': must be positive")
     s["calibration"] = c
     return s
 
@@ -446,10 +453,14 @@ def sample(series, samples):
     return np.interp(samples, g, gmd), np.interp(samples, g, gsd)
 
 
-def run_case(case, exe):
+def run_case(case, exe, time_limit=None):
     """granulePBM on one case; None on success, else the end of its log."""
     with open(os.path.join(case, "log.granulePBM"), "w") as log:
-        status = subprocess.run([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT).returncode
+        try:
+            status = subprocess.run([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT,
+                                    timeout=time_limit).returncode
+        except subprocess.TimeoutExpired:
+            return f"{case}: granulePBM stopped after {time_limit:g} s (calibration/runTimeLimit)"
     if status == 0:
         return None
     with open(os.path.join(case, "log.granulePBM")) as f:
@@ -469,14 +480,14 @@ class BatchRunner:
     def theta(self, params, b):
         return correction(np.asarray(params), self.inputs[b], self.centre)
 
-    def run(self, jobs):
+    def run(self, jobs, time_limit=None):
         """jobs: [(folder, batch, params, log10 beta0 shift, log10 beta1 shift)]
         -> [(GMD, GSD) at the samples, or an error text]."""
         def one(job):
             folder, b, params, d0, d1 = job
             write_case(folder, self.template, self.schedule_text, self.batches[b], self.s["totalSolution"],
                        10.0 ** (params[0] + d0), 10.0 ** (params[1] + d1), self.theta(params, b), self.shares[b])
-            err = run_case(folder, self.exe)
+            err = run_case(folder, self.exe, time_limit)
             if err:
                 return err
             try:
@@ -490,7 +501,8 @@ class BatchRunner:
 
 # ------------------------------------------------------------ least squares
 
-def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tolerance, max_iterations, log=None):
+def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tolerance, max_iterations, log=None,
+                  max_step=None):
     """Levenberg-Marquardt with bounds (trial points projected into the box).
 
     residuals_and_jacobian(x) -> (r, J) or None when the model fails at x;
@@ -500,7 +512,10 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
     divides lam by 3, a rejected one (higher cost or a failed model)
     multiplies it by 4. Stops when an accepted step lowers the cost by less
     than `tolerance` relative, or moves every parameter by less than
-    `tolerance`, or after max_iterations (Jacobians). Returns a dict with x,
+    `tolerance`, or after max_iterations (Jacobians). A step longer than
+    max_step in any parameter is shortened, direction kept (a trust region:
+    far steps of a strongly non-linear model are rejected at a high price, a
+    granulePBM run that far may take minutes). Returns a dict with x,
     r, cost, iterations, evaluations and the stopping reason."""
     x = np.array(x0, float)
     lower, upper, free = np.asarray(lower, float), np.asarray(upper, float), np.asarray(free, bool)
@@ -525,6 +540,8 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
         while lam < 1e12:
             dx = np.zeros_like(x)
             dx[moving] = np.linalg.solve(A + lam * np.diag(np.maximum(np.diag(A), 1e-6 * np.diag(A).max())), -g)
+            if max_step is not None:
+                dx /= max(1.0, float(np.max(np.abs(dx) / np.asarray(max_step, float))))
             trial = np.clip(x + dx, lower, upper)
             step = trial - x
             if np.all(np.abs(step) < tolerance):
@@ -567,8 +584,9 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
 class Calibration:
     """Residuals and Jacobian of the study's calibration problem."""
 
-    def __init__(self, runner, measured, batches, samples, step, workdir):
+    def __init__(self, runner, measured, batches, samples, step, workdir, time_limit=None):
         self.runner, self.batches, self.samples, self.h = runner, batches, samples, step
+        self.time_limit = time_limit
         self.workdir = workdir
         try:
             self.target = np.concatenate([[measured[b][g][0] for g in samples] for b in batches])
@@ -589,7 +607,7 @@ class Calibration:
         if self._last is not None and np.array_equal(self._last[0], x):
             return self._last[1]
         jobs = [(os.path.join(self.workdir, f"batch{b}"), b, x, 0.0, 0.0) for b in self.batches]
-        out = self.runner.run(jobs)
+        out = self.runner.run(jobs, self.time_limit)
         self._last = (np.array(x, float), out)
         return out
 
@@ -603,7 +621,7 @@ class Calibration:
         for b in self.batches:
             for k, (d0, d1) in enumerate(((-self.h, 0.0), (0.0, -self.h))):
                 jobs.append((os.path.join(self.workdir, f"batch{b}_{k}"), b, x, d0, d1))
-        stepped = self.runner.run(jobs)
+        stepped = self.runner.run(jobs, self.time_limit)
         if self._gmd(base) is None or self._gmd(stepped) is None:
             return None
         out = []
@@ -816,14 +834,15 @@ def run_study(study_dir, out, jobs, calibrate=True, schedule=None, say=lambda m:
         start, cpu_start = time.monotonic(), _children_cpu()
         if calibrate:
             problem = Calibration(runner, measured, c["batches"], s["samples"], c["step"],
-                                  os.path.join(work, "calibration"))
+                                  os.path.join(work, "calibration"), c["runTimeLimit"])
 
             def log(it, x, cost, lam):
                 say(f"iteration {it}: " + " ".join(f"{n} {v:.4g}" for n, v in zip(PARAMETERS, x))
                     + f", sum of squares {2 * cost:.4g} ({time.monotonic() - start:.1f} s)")
             try:
                 result = least_squares(problem.residuals_and_jacobian, problem.residuals, c["start"], c["lower"],
-                                       c["upper"], c["free"], c["tolerance"], c["maxIterations"], log)
+                                       c["upper"], c["free"], c["tolerance"], c["maxIterations"], log,
+                                       c["maxStep"])
             except RuntimeError:
                 raise RuntimeError("granulePBM failed at the calibration's start: " + "; ".join(problem.errors[-2:]))
         else:

@@ -78,7 +78,7 @@ class FakeRunner:
         self.inputs = inputs
         self.centre = np.mean(list(inputs.values()), axis=0)
 
-    def run(self, jobs):
+    def run(self, jobs, time_limit=None):
         out = []
         for _, b, x, d0, d1 in jobs:
             theta = study.correction(np.asarray(x), self.inputs[b], self.centre)
@@ -243,3 +243,13 @@ def test_missing_schedule_is_refused(tmp_path, capsys):
     os.remove(folder / "mechanisticSchedule")
     assert study.main(["-case", str(folder), "-o", str(tmp_path / "out")]) == 1
     assert "mechanisticSchedule: no such file" in capsys.readouterr().err
+
+
+def test_least_squares_steps_are_capped_by_max_step():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=200, max_step=[0.05, 0.05, 0.05])
+    steps = np.abs(np.diff([h[1] for h in res["history"]], axis=0))
+    assert steps.max() <= 0.05 + 1e-12
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], atol=1e-6)
