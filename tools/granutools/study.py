@@ -508,14 +508,15 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
     residuals_and_jacobian(x) -> (r, J) or None when the model fails at x;
     residuals(x) -> r or None. Minimises 0.5 |r|^2 over the free parameters.
     The damped step solves (J'J + lam diag(J'J)) dx = -J'r over the free
-    parameters not held on a bound by the gradient; an accepted step
-    divides lam by 3, a rejected one (higher cost or a failed model)
-    multiplies it by 4. Stops when an accepted step lowers the cost by less
-    than `tolerance` relative, or moves every parameter by less than
-    `tolerance`, or after max_iterations (Jacobians). A step longer than
-    max_step in any parameter is shortened, direction kept (a trust region:
-    far steps of a strongly non-linear model are rejected at a high price, a
-    granulePBM run that far may take minutes). Returns a dict with x,
+    parameters that the residuals depend on and that are not held on a
+    bound by the gradient; each component is then cut to at most its
+    max_step (a box trust region: far steps of a strongly non-linear model
+    are rejected at a high price, and a granulePBM run that far may take
+    minutes). An accepted step divides lam by 3, a rejected one (higher cost
+    or a failed model) multiplies it by 4. Stops when an accepted step not
+    cut short lowers the cost by less than `tolerance` relative, when every
+    component of a step is below `tolerance`, or after max_iterations
+    (Jacobians). Returns a dict with x,
     r, cost, iterations, evaluations and the stopping reason."""
     x = np.array(x0, float)
     lower, upper, free = np.asarray(lower, float), np.asarray(upper, float), np.asarray(free, bool)
@@ -540,8 +541,11 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
         while lam < 1e12:
             dx = np.zeros_like(x)
             dx[moving] = np.linalg.solve(A + lam * np.diag(np.maximum(np.diag(A), 1e-6 * np.diag(A).max())), -g)
+            capped = False
             if max_step is not None:
-                dx /= max(1.0, float(np.max(np.abs(dx) / np.asarray(max_step, float))))
+                limit = np.asarray(max_step, float)
+                capped = bool(np.any(np.abs(dx) > limit))
+                dx = np.clip(dx, -limit, limit)
             trial = np.clip(x + dx, lower, upper)
             step = trial - x
             if np.all(np.abs(step) < tolerance):
@@ -558,7 +562,8 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
                 reason = "no step lowers the cost"
             break
         new_cost = 0.5 * float(rt @ rt)
-        small = (cost - new_cost) < tolerance * cost
+        # a step cut short by max_step says nothing about convergence
+        small = (cost - new_cost) < tolerance * cost and not capped
         x, cost, lam = trial, new_cost, lam / 3.0
         history.append((iteration, x.copy(), cost, lam))
         if log:
@@ -610,6 +615,18 @@ class Calibration:
         out = self.runner.run(jobs, self.time_limit)
         self._last = (np.array(x, float), out)
         return out
+
+    def reuse(self, x, folders):
+        """{batch: outputs} of the runs already made at x, their cases moved to folders."""
+        if self._last is None or not np.array_equal(self._last[0], x):
+            return {}
+        done = {}
+        for b, o in zip(self.batches, self._last[1]):
+            if not isinstance(o, str):
+                os.makedirs(os.path.dirname(folders[b]), exist_ok=True)
+                shutil.move(os.path.join(self.workdir, f"batch{b}"), folders[b])
+                done[b] = o
+        return done
 
     def residuals(self, x):
         gmd = self._gmd(self._base(x))
@@ -851,7 +868,11 @@ def run_study(study_dir, out, jobs, calibrate=True, schedule=None, say=lambda m:
         calibrated = time.monotonic()
         x = result["x"]
         folders = {b: os.path.join(work, "batches", f"batch{b}") for b in sorted(batches)}
-        outputs = runner.run([(folders[b], b, x, 0.0, 0.0) for b in sorted(batches)])
+        reused = problem.reuse(x, folders) if calibrate else {}
+        todo = [b for b in sorted(batches) if b not in reused]
+        outputs = dict(reused)
+        outputs.update(zip(todo, runner.run([(folders[b], b, x, 0.0, 0.0) for b in todo])))
+        outputs = [outputs[b] for b in sorted(batches)]
         failed = [o for o in outputs if isinstance(o, str)]
         if failed:
             raise RuntimeError("granulePBM failed with the calibrated constants: " + failed[0])
