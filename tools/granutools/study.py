@@ -58,8 +58,8 @@ the k's follow exactly by the chain rule. Stops when an accepted step lowers
 the sum of squares by less than `tolerance` (relative), when the step is
 shorter than `tolerance` in every parameter, or after `maxIterations`.
 Each parameter's step is at most its `maxStep`; a run that fails or takes
-longer than `runTimeLimit` seconds (a stiff far-off trial point) rejects
-the step.
+more than `runTimeLimit` seconds of processor time (a stiff far-off trial
+point) rejects the step.
 """
 
 import argparse
@@ -70,6 +70,7 @@ import os
 import re
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -454,13 +455,17 @@ def sample(series, samples):
 
 
 def run_case(case, exe, time_limit=None):
-    """granulePBM on one case; None on success, else the end of its log."""
+    """granulePBM on one case; None on success, else the end of its log.
+    time_limit: processor seconds (not wall: the machine may be shared)."""
+    def limit():
+        if time_limit:
+            seconds = int(math.ceil(time_limit))
+            resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
     with open(os.path.join(case, "log.granulePBM"), "w") as log:
-        try:
-            status = subprocess.run([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT,
-                                    timeout=time_limit).returncode
-        except subprocess.TimeoutExpired:
-            return f"{case}: granulePBM stopped after {time_limit:g} s (calibration/runTimeLimit)"
+        status = subprocess.run([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT,
+                                preexec_fn=limit).returncode
+    if status in (-signal.SIGXCPU, -signal.SIGKILL) and time_limit:
+        return f"{case}: granulePBM stopped after {time_limit:g} s of processor time (calibration/runTimeLimit)"
     if status == 0:
         return None
     with open(os.path.join(case, "log.granulePBM")) as f:

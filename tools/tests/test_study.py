@@ -253,3 +253,87 @@ def test_least_squares_steps_are_capped_by_max_step():
     steps = np.abs(np.diff([h[1] for h in res["history"]], axis=0))
     assert steps.max() <= 0.05 + 1e-12
     assert np.allclose(res["x"], [2.5, 1.3, 0.4], atol=1e-6)
+
+
+# ------------------------------------------- the whole tool, fake solver
+
+FAKE_PBM = '''#!/usr/bin/env python3
+# Stands in for granulePBM: GMD = 72.7 + beta0 thetaCf g / 10 um, GSD 1.5.
+import os, sys
+from granutools import foam_dict
+case = sys.argv[sys.argv.index("-case") + 1]
+p = foam_dict.read(os.path.join(case, "constant", "populationBalanceProperties"))
+rate = p["aggregation"]["beta0"] * p["correction"]["thetaCf"] / 10
+out = os.path.join(case, "postProcessing", "populationBalance", "0")
+os.makedirs(out)
+with open(os.path.join(out, "timeSeries.csv"), "w") as f:
+    f.write("time_s,sprayed_g,all_gmd_um,all_gsd\\n")
+    for g in range(0, 668, 20 if os.environ.get("FAKE_PBM_SHORT") is None else 100):
+        f.write(f"{g},{g},{72.7 + rate * g},1.5\\n")
+    if os.environ.get("FAKE_PBM_SHORT") is None:
+        f.write(f"667,667,{72.7 + rate * 667},1.5\\n")
+'''
+
+
+def fake_solver(tmp_path, monkeypatch):
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    exe = bin_dir / "granulePBM"
+    exe.write_text(FAKE_PBM)
+    exe.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setenv("PYTHONPATH", str(ROOT / "tools"))
+
+
+def test_whole_study_with_a_fake_solver_writes_table_and_predictions(tmp_path, monkeypatch):
+    fake_solver(tmp_path, monkeypatch)
+    folder = copy_study(tmp_path)
+    out = tmp_path / "out"
+    assert study.main(["-case", str(folder), "-o", str(out), "--no-calibration"]) == 0
+    # start values: beta0 = 10^0.9294, theta_cf = 1 -> GMD = 72.7 + 0.85 g (independent of the batch)
+    beta0 = 10 ** 0.9294
+    rows = list(csv_rows(out / "results.csv"))
+    assert len(rows) == 30
+    for r in rows:
+        assert float(r["gmd_um"]) == pytest.approx(72.7 + beta0 / 10 * float(r["solution_sprayed_g"]), abs=0.006)
+    measured = study.read_measured(str(folder / "data" / "fbg_gmd_measured.csv"))
+    errors = [abs(72.7 + beta0 / 10 * g - m[0]) / m[0] for b in measured for g, m in measured[b].items()]
+    last = list(csv_rows(out / "table_6_8.csv"))[-1]
+    assert float(last["mean_abs_error"]) == pytest.approx(np.mean(errors), abs=1e-4)
+    predicted = list(csv_rows(out / "predictions.csv"))
+    assert sorted({int(r["batch"]) for r in predicted}) == [3, 4, 8, 10]
+    for name in ("gmd_panels.png", "parity.png", "predictions.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_calibration_with_a_fake_solver_finds_the_exact_answer(tmp_path, monkeypatch):
+    """Measurements made by the fake solver itself at known constants: the
+    fit must return them (beta1 has no effect on the fake, so it stays at
+    its start, which is the truth)."""
+    fake_solver(tmp_path, monkeypatch)
+    folder = copy_study(tmp_path)
+    s = study.read_study(str(folder))
+    batches = study.read_doe(s["doe"])
+    template = study.read_template(s["template"])
+    _, points = study.read_schedule(s["schedule"], template["properties"]["compartments"])
+    inputs = study.correction_inputs(batches, points, template, s["flowRule"], 667.0, s["schedule"])
+    centre = np.mean([inputs[b] for b in sorted(batches)], axis=0)
+    truth = np.array([1.2, 12.0, -0.15, -0.04, 0.0, 0.0])
+    lines = ["batch,solution_sprayed_g,gmd_um,gsd", "0,0,72.70,1.91"]
+    for b in (1, 2, 5, 6, 7, 9):
+        rate = 10 ** truth[0] * study.correction(truth, inputs[b], centre) / 10
+        lines += [f"{b},{g},{72.7 + rate * g!r},1.5" for g in (200, 400, 667)]
+    (folder / "data" / "fbg_gmd_measured.csv").write_text("\n".join(lines) + "\n")
+    text = (folder / "studyProperties").read_text().replace("tolerance     1e-3;", "tolerance     1e-7;")
+    for k in ("kR", "kTu"):   # held at 0 (their start): the fit has beta0, kA, kD to find
+        text = text.replace(f"{k:<10} {{ start 0;", f"{k:<10} {{ fixed yes; start 0;")
+    (folder / "studyProperties").write_text(text)
+    got = study.run_study(str(folder), str(tmp_path / "out"), 2, say=lambda m: None)
+    assert got["overall"] < 1e-5
+    assert got["x"] == pytest.approx(truth, abs=1e-4)
+
+
+def csv_rows(path):
+    import csv
+    with open(path, newline="") as f:
+        yield from csv.DictReader(f)
