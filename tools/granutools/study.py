@@ -457,13 +457,16 @@ def sample(series, samples):
 def run_case(case, exe, time_limit=None):
     """granulePBM on one case; None on success, else the end of its log.
     time_limit: processor seconds (not wall: the machine may be shared)."""
-    def limit():
+    with open(os.path.join(case, "log.granulePBM"), "w") as log:
+        # the limit is set on the started process (preexec_fn is not safe with threads)
+        process = subprocess.Popen([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT)
         if time_limit:
             seconds = int(math.ceil(time_limit))
-            resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
-    with open(os.path.join(case, "log.granulePBM"), "w") as log:
-        status = subprocess.run([exe, "-case", case], stdout=log, stderr=subprocess.STDOUT,
-                                preexec_fn=limit).returncode
+            try:
+                resource.prlimit(process.pid, resource.RLIMIT_CPU, (seconds, seconds + 1))
+            except ProcessLookupError:   # already finished
+                pass
+        status = process.wait()
     if status in (-signal.SIGXCPU, -signal.SIGKILL) and time_limit:
         return f"{case}: granulePBM stopped after {time_limit:g} s of processor time (calibration/runTimeLimit)"
     if status == 0:
@@ -583,7 +586,7 @@ def least_squares(residuals_and_jacobian, residuals, x0, lower, upper, free, tol
         got = residuals_and_jacobian(x)
         evaluations += 1
         if got is None:
-            reason = "the model fails at the accepted point"
+            reason = "a Jacobian run failed at the accepted point"
             r = rt
             break
         r, J = got
@@ -867,6 +870,8 @@ def run_study(study_dir, out, jobs, calibrate=True, schedule=None, say=lambda m:
                                        c["maxStep"])
             except RuntimeError:
                 raise RuntimeError("granulePBM failed at the calibration's start: " + "; ".join(problem.errors[-2:]))
+            if problem.errors:
+                result["reason"] += f" (last failed run: {problem.errors[-1]})"
         else:
             x = np.array(c["start"])
             result = {"x": x, "iterations": 0, "reason": "no calibration (start values)", "history": [(0, x, 0.0, 0.0)]}

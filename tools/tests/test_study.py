@@ -337,3 +337,13 @@ def csv_rows(path):
     import csv
     with open(path, newline="") as f:
         yield from csv.DictReader(f)
+
+
+def test_a_run_over_its_processor_time_limit_is_a_failed_run(tmp_path):
+    case = tmp_path / "case"
+    case.mkdir()
+    exe = tmp_path / "spin"
+    exe.write_text("#!/usr/bin/env python3\nwhile True:\n    pass\n")
+    exe.chmod(0o755)
+    err = study.run_case(str(case), str(exe), time_limit=1)
+    assert err is not None and "processor time" in err
