@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# group: quick
+# group: full
+# (full, not quick: on 2 cores it takes minutes, not the minute of the quick set; see
+# tutorials/study/topSprayDOE/README.md, Time)
 # The population balance part of the study (tutorials/study/topSprayDOE):
 # granu-study runs all ten batches of the design of experiments on the
 # committed mechanistic schedule, calibrates beta0, beta1 and the correction
