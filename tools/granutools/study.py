@@ -52,7 +52,8 @@ measured batch; parameters log10 beta0, log10 beta1, kA, kD, kR, kTu within
 the bounds of studyProperties, from its start values. With theta_cf constant
 in a batch, the batch's results depend only on beta0 theta_cf and
 beta1/theta_cf, so each iteration's Jacobian needs just two runs per batch
-(log10 beta0 and log10 beta1 stepped by -calibration/step) besides the
+(log10 beta0 and log10 beta1 stepped by -calibration/step, or by +step
+if that run fails) besides the
 runs at the point itself, which are those of the step just accepted; the columns of
 the k's follow exactly by the chain rule. Stops when an accepted step lowers
 the sum of squares by less than `tolerance` (relative), when the step is
@@ -647,6 +648,14 @@ class Calibration:
             for k, (d0, d1) in enumerate(((-self.h, 0.0), (0.0, -self.h))):
                 jobs.append((os.path.join(self.workdir, f"batch{b}_{k}"), b, x, d0, d1))
         stepped = self.runner.run(jobs, self.time_limit)
+        # a stepped run that fails (e.g. stiff) is tried once on the other side
+        sign = [-1.0] * len(jobs)
+        retry = [k for k, o in enumerate(stepped) if isinstance(o, str)]
+        if retry:
+            self.errors += [stepped[k] for k in retry]
+            again = self.runner.run([jobs[k][:3] + (-jobs[k][3], -jobs[k][4]) for k in retry], self.time_limit)
+            for k, o in zip(retry, again):
+                stepped[k], sign[k] = o, 1.0
         if self._gmd(base) is None or self._gmd(stepped) is None:
             return None
         out = []
@@ -661,8 +670,8 @@ class Calibration:
             t = self.target[rows]
             r[rows] = (base - t) / t
             # d r / d log10(beta0 theta) and d r / d log10(beta1 / theta)
-            ga = (base - down0) / (self.h * t)
-            gc = (base - down1) / (self.h * t)
+            ga = sign[2 * i] * (down0 - base) / (self.h * t)
+            gc = sign[2 * i + 1] * (down1 - base) / (self.h * t)
             dx = self.runner.inputs[b] - self.runner.centre
             J[rows, 0] = ga
             J[rows, 1] = gc

@@ -74,13 +74,17 @@ class FakeRunner:
     """GMD at the samples as a smooth function of beta0 theta and beta1/theta
     only, the structure a constant-theta_cf granulePBM run has."""
 
-    def __init__(self, inputs):
+    def __init__(self, inputs, fails=None):
         self.inputs = inputs
         self.centre = np.mean(list(inputs.values()), axis=0)
+        self.fails = fails or (lambda b, d0, d1: False)
 
     def run(self, jobs, time_limit=None):
         out = []
         for _, b, x, d0, d1 in jobs:
+            if self.fails(b, d0, d1):
+                out.append(f"batch {b}: step below the floor")
+                continue
             theta = study.correction(np.asarray(x), self.inputs[b], self.centre)
             a = math.log(10 ** (x[0] + d0) * theta)
             c = math.log(10 ** (x[1] + d1) / theta)
@@ -89,11 +93,14 @@ class FakeRunner:
         return out
 
 
-def test_chain_rule_jacobian_matches_finite_differences_in_every_parameter(tmp_path):
+@pytest.mark.parametrize("fails", [None, lambda b, d0, d1: b == 2 and d0 < 0], ids=["all runs", "one run retried"])
+def test_chain_rule_jacobian_matches_finite_differences_in_every_parameter(tmp_path, fails):
+    """Also when a stepped run fails and is redone on the other side."""
     inputs = {1: np.array([1.0, 10, 1.2, 5.6]), 2: np.array([1.0, 5, 1.1, 2.8]), 5: np.array([4.0, 10, 3.5, 5.6])}
     measured = {b: {g: (250.0 + b, 1.5) for g in (200.0, 400.0, 667.0)} for b in inputs}
     h = 1e-6
-    problem = study.Calibration(FakeRunner(inputs), measured, [1, 2, 5], [200.0, 400.0, 667.0], h, str(tmp_path))
+    problem = study.Calibration(FakeRunner(inputs, fails), measured, [1, 2, 5], [200.0, 400.0, 667.0], h,
+                                str(tmp_path))
     x = np.array([0.9, 6.0, -0.2, 0.05, -0.3, 0.1])
     r, J = problem.residuals_and_jacobian(x)
     assert np.allclose(r, problem.residuals(x), rtol=0, atol=1e-14)
