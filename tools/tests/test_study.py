@@ -1,0 +1,356 @@
+"""granu-study without granulePBM: the optimiser on problems with known
+answers, the Jacobian's chain rule against plain finite differences, the
+schedule averages against hand-computed values, the case files it writes,
+and its refusals of bad input."""
+
+import math
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from granutools import foam_dict, study
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = ROOT / "tutorials" / "study" / "topSprayDOE"
+# A schedule of granulePBM's format already in the tree (hand-written, six points).
+SCHEDULE = ROOT / "tutorials" / "pbm" / "fluidBedBatch2" / "constant" / "mechanisticSchedule"
+
+
+# ------------------------------------------------------------ least squares
+
+def decay_problem(truth, t):
+    a, b, c = truth
+    y = a * np.exp(-b * t) + c
+
+    def residuals(x):
+        return x[0] * np.exp(-x[1] * t) + x[2] - y
+
+    def both(x):
+        e = np.exp(-x[1] * t)
+        return residuals(x), np.column_stack([e, -x[0] * t * e, np.ones_like(t)])
+    return residuals, both
+
+
+def test_least_squares_recovers_known_parameters():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=100)
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], rtol=0, atol=1e-6)
+    assert res["cost"] < 1e-12
+
+
+def test_least_squares_respects_bounds_and_fixed_parameters():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    # c held at 0.4 (fixed); b may not exceed 1.0: the answer sits on the bound
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.4], [-10, -10, 0.4], [10, 1.0, 0.4],
+                              [True, True, False], tolerance=1e-12, max_iterations=100)
+    assert res["x"][2] == 0.4
+    assert res["x"][1] == pytest.approx(1.0, abs=1e-12)
+    # with b = 1 and c = 0.4, the best a is the linear least-squares value
+    e = np.exp(-t)
+    y = 2.5 * np.exp(-1.3 * t)
+    assert res["x"][0] == pytest.approx(float(e @ y / (e @ e)), rel=1e-6)
+
+
+def test_least_squares_treats_a_failed_model_as_a_rejected_step():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+
+    def fragile(x):   # the model "fails" for b > 2, as a stiff granulePBM run would
+        return None if x[1] > 2 else residuals(x)
+    res = study.least_squares(both, fragile, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=100)
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], atol=1e-6)
+
+
+# ---------------------------------------- the Jacobian through theta_cf
+
+class FakeRunner:
+    """GMD at the samples as a smooth function of beta0 theta and beta1/theta
+    only, the structure a constant-theta_cf granulePBM run has."""
+
+    def __init__(self, inputs, fails=None):
+        self.inputs = inputs
+        self.centre = np.mean(list(inputs.values()), axis=0)
+        self.fails = fails or (lambda b, d0, d1: False)
+
+    def run(self, jobs, time_limit=None):
+        out = []
+        for _, b, x, d0, d1 in jobs:
+            if self.fails(b, d0, d1):
+                out.append(f"batch {b}: step below the floor")
+                continue
+            theta = study.correction(np.asarray(x), self.inputs[b], self.centre)
+            a = math.log(10 ** (x[0] + d0) * theta)
+            c = math.log(10 ** (x[1] + d1) / theta)
+            gmd = np.array([100 + 30 * a + 2 * a * a - 5 * c, 150 + 40 * a - 8 * c + c * a, 200 + 50 * a - 12 * c])
+            out.append((gmd, np.ones(3)))
+        return out
+
+
+@pytest.mark.parametrize("fails", [None, lambda b, d0, d1: b == 2 and d0 < 0], ids=["all runs", "one run retried"])
+def test_chain_rule_jacobian_matches_finite_differences_in_every_parameter(tmp_path, fails):
+    """Also when a stepped run fails and is redone on the other side."""
+    inputs = {1: np.array([1.0, 10, 1.2, 5.6]), 2: np.array([1.0, 5, 1.1, 2.8]), 5: np.array([4.0, 10, 3.5, 5.6])}
+    measured = {b: {g: (250.0 + b, 1.5) for g in (200.0, 400.0, 667.0)} for b in inputs}
+    h = 1e-6
+    problem = study.Calibration(FakeRunner(inputs, fails), measured, [1, 2, 5], [200.0, 400.0, 667.0], h,
+                                str(tmp_path))
+    x = np.array([0.9, 6.0, -0.2, 0.05, -0.3, 0.1])
+    r, J = problem.residuals_and_jacobian(x)
+    assert np.allclose(r, problem.residuals(x), rtol=0, atol=1e-14)
+    for k in range(len(x)):
+        e = np.zeros(len(x))
+        e[k] = 1e-6
+        column = (problem.residuals(x + e) - problem.residuals(x - e)) / 2e-6
+        assert np.allclose(J[:, k], column, rtol=1e-4, atol=1e-8), study.PARAMETERS[k]
+
+
+# ----------------------------------------------------- schedule averages
+
+def synthetic_points():
+    """value = flow / 10 + (T - 303) / 4 at four points: bilinear, so exact."""
+    points = {}
+    for flow in (80.0, 130.0):
+        for t in (303.0, 323.0):
+            points[f"Q{flow:g}_T{t:g}"] = {"airFlow": flow, "inletTemperature": t, "v": flow / 10 + (t - 303) / 4}
+    return points
+
+
+def test_flow_steps_follow_the_ramp_and_add_up_to_the_solution():
+    rule = {"initialFlow": 80.0, "increasePer100g": 10.0, "minFlow": 80.0, "maxFlow": 130.0, "updateEvery": 100.0}
+    steps = study.flow_steps(rule, 667.0)
+    assert [f for f, _ in steps] == [80, 90, 100, 110, 120, 130, 130]
+    assert sum(w for _, w in steps) == pytest.approx(667.0, abs=1e-12)
+    assert steps[-1][1] == pytest.approx(67.0, abs=1e-12)
+
+
+def test_ramp_mean_is_the_gram_weighted_mean_of_the_interpolated_schedule():
+    rule = {"initialFlow": 80.0, "increasePer100g": 10.0, "minFlow": 80.0, "maxFlow": 130.0, "updateEvery": 100.0}
+    points = synthetic_points()
+    assert study.schedule_value(points, lambda p: p["v"], 105.0, 313.0) == pytest.approx(10.5 + 2.5, abs=1e-12)
+    # outside the design points the nearest is held
+    assert study.schedule_value(points, lambda p: p["v"], 150.0, 333.0) == pytest.approx(13 + 5, abs=1e-12)
+    flows_mean = (80 + 90 + 100 + 110 + 120) * 100 / 667 + 130 * 167 / 667
+    got = study.ramp_mean(points, lambda p: p["v"], rule, 667.0, 313.0)
+    assert got == pytest.approx(flows_mean / 10 + 2.5, rel=1e-12)
+
+
+def test_initial_shares_balance_the_transfer_rates():
+    points = {"P": {"airFlow": 80.0, "inletTemperature": 303.0,
+                    "top": {"transferRate": {"bottom": [1.3, 9.0]}},
+                    "bottom": {"transferRate": {"top": [0.5, 9.0]}}}}
+    shares = study.initial_shares(points, ["top", "bottom"], 80.0, 303.0, "schedule")
+    # steady state: N_top psi_top->bottom = N_bottom psi_bottom->top
+    assert shares["top"] / shares["bottom"] == pytest.approx(0.5 / 1.3, rel=1e-12)
+    assert shares["top"] + shares["bottom"] == pytest.approx(1.0, rel=1e-12)
+
+
+def test_correction_is_one_at_the_centre_and_log_linear():
+    centre = np.array([2.5, 7.5, 2.0, 3.0])
+    k = np.array([0.0, 0.0, -0.3, 0.2, 0.1, -0.4])
+    assert study.correction(k, centre, centre) == 1.0
+    x = centre + np.array([1.5, -2.5, 1.0, 0.5])
+    assert study.correction(k, x, centre) == pytest.approx(math.exp(-0.3 * 1.5 - 0.2 * 2.5 + 0.1 - 0.2), rel=1e-12)
+
+
+# -------------------------------------------------------------- case files
+
+def test_written_case_has_the_constants_recipe_shares_and_flow_rule(tmp_path):
+    settings = study.read_study(str(STUDY))
+    template = study.read_template(settings["template"])
+    text, points = study.read_schedule(str(SCHEDULE), template["properties"]["compartments"])
+    rule = dict(settings["flowRule"], increasePer100g=7.0)
+    recipe = study.read_doe(settings["doe"])[3]
+    case = tmp_path / "batch3"
+    study.write_case(str(case), template, study.schedule_with_flow_rule(text, rule), recipe, 667.0,
+                     12.5, 3e9, 0.75, {"top": 0.25, "bottom": 0.75})
+    props = foam_dict.read(case / "constant" / "populationBalanceProperties")
+    assert props["aggregation"]["beta0"] == 12.5
+    assert props["breakage"]["beta1"] == 3e9
+    assert props["correction"] == {"model": "constant", "thetaCf": 0.75}
+    # every other entry is the template's
+    for key, value in template["properties"].items():
+        if key not in ("aggregation", "breakage", "correction", "initial"):
+            assert props[key] == value, key
+    total = sum(e[4] for e in template["properties"]["initial"]["bins"])
+    got = {e[0]: e[4] for e in props["initial"]["bins"]}
+    assert got["top"] == pytest.approx(0.25 * total, rel=1e-9)
+    assert got["bottom"] == pytest.approx(0.75 * total, rel=1e-9)
+    r = foam_dict.read(case / "constant" / "recipe")
+    assert r == {"sprayRate": 12.0, "totalSolution": 667.0, "atomisationPressure": 2.5,
+                 "disintegrant": 7.5, "inletTemperature": 313.0}
+    s = foam_dict.read(case / "constant" / "mechanisticSchedule")
+    assert s["flowRule"] == rule
+    assert s["points"] == points
+    assert foam_dict.read(case / "system" / "controlDict") == template["controlDict"]
+
+
+def test_doe_and_measured_data_are_read_as_given():
+    settings = study.read_study(str(STUDY))
+    doe = study.read_doe(settings["doe"])
+    assert sorted(doe) == list(range(1, 11))
+    assert doe[7] == {"inletTemperature": 323.0, "sprayRate": 16.0, "atomisationPressure": 1.0, "disintegrant": 5.0}
+    measured = study.read_measured(settings["measured"])
+    assert sorted(measured) == [1, 2, 5, 6, 7, 9]
+    assert measured[7][667.0] == (462.10, 1.48)
+
+
+def test_sample_interpolates_between_output_rows():
+    series = (np.array([0.0, 180.0, 220.0, 667.0]), np.array([79.0, 100.0, 140.0, 300.0]), np.array([1.0, 1.2, 1.4, 1.5]))
+    gmd, gsd = study.sample(series, [200.0, 667.0])
+    assert gmd.tolist() == [120.0, 300.0]
+    assert gsd[0] == pytest.approx(1.3, abs=1e-12)
+    with pytest.raises(RuntimeError):
+        study.sample((series[0][:3], series[1][:3], series[2][:3]), [667.0])
+
+
+# ------------------------------------------------------------- bad input
+
+def copy_study(tmp_path):
+    folder = tmp_path / "study"
+    shutil.copytree(STUDY, folder, ignore=shutil.ignore_patterns("run", "run*"))
+    shutil.copy(SCHEDULE, folder / "mechanisticSchedule")
+    return folder
+
+
+@pytest.mark.parametrize("edit, words", [
+    (("studyProperties", "totalSolution 667;", "totalSolution 667;\ncolour blue;"), ["studyProperties", "colour"]),
+    (("studyProperties", "kD         { start 0;", "kD         { start 5;"), ["studyProperties", "start"]),
+    (("studyProperties", "samples       (200 400 667);", "samples       (200 400 900);"), ["studyProperties", "samples"]),
+    (("data/fbg_doe.csv", "spray_rate_g_per_min", "spray_rate"), ["fbg_doe.csv", "spray_rate_g_per_min"]),
+    (("data/fbg_doe.csv", "3,40,12,2.5,7.5", "3,40,twelve,2.5,7.5"), ["fbg_doe.csv", "spray_rate_g_per_min", "twelve"]),
+    (("mechanisticSchedule", "particleHeatingRate 1;", "// none"), ["mechanisticSchedule", "particleHeatingRate"]),
+    (("caseTemplate/constant/populationBalanceProperties", "beta0 8.5;", ""), ["populationBalanceProperties", "beta0"]),
+])
+def test_bad_input_names_file_and_key_and_writes_nothing(tmp_path, capsys, edit, words):
+    folder = copy_study(tmp_path)
+    name, old, new = edit
+    path = folder / name
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new, 1))
+    status = study.main(["-case", str(folder), "-o", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert status == 1
+    assert err.startswith("granu-study: input error:")
+    for w in words:
+        assert w in err
+    assert not (tmp_path / "out").exists()
+    assert [p for p in tmp_path.iterdir() if p.name.startswith(".out")] == []
+
+
+def test_missing_schedule_is_refused(tmp_path, capsys):
+    folder = copy_study(tmp_path)
+    os.remove(folder / "mechanisticSchedule")
+    assert study.main(["-case", str(folder), "-o", str(tmp_path / "out")]) == 1
+    assert "mechanisticSchedule: no such file" in capsys.readouterr().err
+
+
+def test_least_squares_steps_are_capped_by_max_step():
+    t = np.linspace(0, 4, 30)
+    residuals, both = decay_problem((2.5, 1.3, 0.4), t)
+    res = study.least_squares(both, residuals, [1.0, 0.5, 0.0], [-10] * 3, [10] * 3, [True] * 3,
+                              tolerance=1e-12, max_iterations=200, max_step=[0.05, 0.05, 0.05])
+    steps = np.abs(np.diff([h[1] for h in res["history"]], axis=0))
+    assert steps.max() <= 0.05 + 1e-12
+    assert np.allclose(res["x"], [2.5, 1.3, 0.4], atol=1e-6)
+
+
+# ------------------------------------------- the whole tool, fake solver
+
+FAKE_PBM = '''#!/usr/bin/env python3
+# Stands in for granulePBM: GMD = 72.7 + beta0 thetaCf g / 10 um, GSD 1.5.
+import os, sys
+from granutools import foam_dict
+case = sys.argv[sys.argv.index("-case") + 1]
+p = foam_dict.read(os.path.join(case, "constant", "populationBalanceProperties"))
+rate = p["aggregation"]["beta0"] * p["correction"]["thetaCf"] / 10
+out = os.path.join(case, "postProcessing", "populationBalance", "0")
+os.makedirs(out)
+with open(os.path.join(out, "timeSeries.csv"), "w") as f:
+    f.write("time_s,sprayed_g,all_gmd_um,all_gsd\\n")
+    for g in range(0, 668, 20 if os.environ.get("FAKE_PBM_SHORT") is None else 100):
+        f.write(f"{g},{g},{72.7 + rate * g},1.5\\n")
+    if os.environ.get("FAKE_PBM_SHORT") is None:
+        f.write(f"667,667,{72.7 + rate * 667},1.5\\n")
+'''
+
+
+def fake_solver(tmp_path, monkeypatch):
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    exe = bin_dir / "granulePBM"
+    exe.write_text(FAKE_PBM)
+    exe.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setenv("PYTHONPATH", str(ROOT / "tools"))
+
+
+def test_whole_study_with_a_fake_solver_writes_table_and_predictions(tmp_path, monkeypatch):
+    fake_solver(tmp_path, monkeypatch)
+    folder = copy_study(tmp_path)
+    out = tmp_path / "out"
+    assert study.main(["-case", str(folder), "-o", str(out), "--no-calibration"]) == 0
+    # start values: beta0 = 10^0.9294, theta_cf = 1 -> GMD = 72.7 + 0.85 g (independent of the batch)
+    beta0 = 10 ** 0.9294
+    rows = list(csv_rows(out / "results.csv"))
+    assert len(rows) == 30
+    for r in rows:
+        assert float(r["gmd_um"]) == pytest.approx(72.7 + beta0 / 10 * float(r["solution_sprayed_g"]), abs=0.006)
+    measured = study.read_measured(str(folder / "data" / "fbg_gmd_measured.csv"))
+    errors = [abs(72.7 + beta0 / 10 * g - m[0]) / m[0] for b in measured for g, m in measured[b].items()]
+    last = list(csv_rows(out / "table_6_8.csv"))[-1]
+    assert float(last["mean_abs_error"]) == pytest.approx(np.mean(errors), abs=1e-4)
+    predicted = list(csv_rows(out / "predictions.csv"))
+    assert sorted({int(r["batch"]) for r in predicted}) == [3, 4, 8, 10]
+    for name in ("gmd_panels.png", "parity.png", "predictions.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_calibration_with_a_fake_solver_finds_the_exact_answer(tmp_path, monkeypatch):
+    """Measurements made by the fake solver itself at known constants: the
+    fit must return them (beta1 has no effect on the fake, so it stays at
+    its start, which is the truth)."""
+    fake_solver(tmp_path, monkeypatch)
+    folder = copy_study(tmp_path)
+    s = study.read_study(str(folder))
+    batches = study.read_doe(s["doe"])
+    template = study.read_template(s["template"])
+    _, points = study.read_schedule(s["schedule"], template["properties"]["compartments"])
+    inputs = study.correction_inputs(batches, points, template, s["flowRule"], 667.0, s["schedule"])
+    centre = np.mean([inputs[b] for b in sorted(batches)], axis=0)
+    truth = np.array([1.2, 12.0, -0.15, -0.04, 0.0, 0.0])
+    lines = ["batch,solution_sprayed_g,gmd_um,gsd", "0,0,72.70,1.91"]
+    for b in (1, 2, 5, 6, 7, 9):
+        rate = 10 ** truth[0] * study.correction(truth, inputs[b], centre) / 10
+        lines += [f"{b},{g},{72.7 + rate * g!r},1.5" for g in (200, 400, 667)]
+    (folder / "data" / "fbg_gmd_measured.csv").write_text("\n".join(lines) + "\n")
+    text = (folder / "studyProperties").read_text().replace("tolerance     1e-3;", "tolerance     1e-7;")
+    for k in ("kR", "kTu"):   # held at 0 (their start): the fit has beta0, kA, kD to find
+        text = text.replace(f"{k:<10} {{ start 0;", f"{k:<10} {{ fixed yes; start 0;")
+    (folder / "studyProperties").write_text(text)
+    got = study.run_study(str(folder), str(tmp_path / "out"), 2, say=lambda m: None)
+    assert got["overall"] < 1e-5
+    assert got["x"] == pytest.approx(truth, abs=1e-4)
+
+
+def csv_rows(path):
+    import csv
+    with open(path, newline="") as f:
+        yield from csv.DictReader(f)
+
+
+def test_a_run_over_its_processor_time_limit_is_a_failed_run(tmp_path):
+    case = tmp_path / "case"
+    case.mkdir()
+    exe = tmp_path / "spin"
+    exe.write_text("#!/usr/bin/env python3\nwhile True:\n    pass\n")
+    exe.chmod(0o755)
+    err = study.run_case(str(case), str(exe), time_limit=1)
+    assert err is not None and "processor time" in err
