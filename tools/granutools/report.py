@@ -5,7 +5,9 @@ Reads a finished (or partial) case: granuFoam's coupling log
 (postProcessing/granulationStatistics/<t>/). Prints the bed pressure drop
 against the bed weight over the distributor area (eq 6.41), particles per
 compartment, collision and transfer rates, the mean spray residence time and
-the particle heating rate; writes plots (PNG) into postProcessing/report/:
+the particle heating rate, and the bed height and expansion from the LIGGGHTS
+dumps (DEM/post/dump.settled and dump.<time>); writes plots (PNG) into
+postProcessing/report/:
 pressure drop against time, particles per compartment against time, and the
 spray residence time distribution.
 
@@ -92,6 +94,41 @@ def bed_weight_over_area(case):
     return (s["scaledParticleDensity"] - s["gasDensity"]) * volume * GRAVITY / area
 
 
+# The bed surface: the height above the distributor below which this share
+# of the particle centres lie (robust to the few particles a bubble throws up)
+BED_SURFACE_QUANTILE = 0.95
+
+
+def read_dump_heights(path):
+    """z and radius columns of a LIGGGHTS 'dump custom ... z ... radius' file."""
+    with open(path) as f:
+        columns = next(line for line in f if line.startswith("ITEM: ATOMS")).split()[2:]
+        data = np.loadtxt(f, ndmin=2)       # the rest of the file: one particle a row
+    return data[:, columns.index("z")], data[:, columns.index("radius")]
+
+
+def bed_heights(case, start):
+    """(settled bed height, mean bed height over the dumps from start, number
+    of those dumps) [m], heights above the distributor (the lowest particle
+    bottom of the settled bed); None without DEM/post/dump.settled."""
+    post = os.path.join(case, "DEM", "post")
+    settled = os.path.join(post, "dump.settled")
+    if not os.path.isfile(settled):
+        return None
+    z, r = read_dump_heights(settled)
+    floor = (z - r).min()
+    settled_height = np.quantile(z - floor, BED_SURFACE_QUANTILE)
+    heights = []
+    for path in glob.glob(os.path.join(post, "dump.*")):
+        try:
+            t = float(path.rsplit("dump.", 1)[1])
+        except ValueError:
+            continue
+        if t >= start:
+            heights.append(np.quantile(read_dump_heights(path)[0] - floor, BED_SURFACE_QUANTILE))
+    return settled_height, (np.mean(heights) if heights else float("nan")), len(heights)
+
+
 def report(case, out_dir):
     lines, plots = [], []
     import matplotlib
@@ -124,6 +161,13 @@ def report(case, out_dir):
         ax.set_xlabel("time [s]"), ax.set_ylabel("pressure drop [Pa]"), ax.legend()
         fig.tight_layout(), fig.savefig(os.path.join(out_dir, "pressureDrop.png"), dpi=120), plt.close(fig)
         plots.append("pressureDrop.png")
+
+    heights = bed_heights(case, start)
+    if heights:
+        settled, fluidised, n_dumps = heights
+        lines.append(f"bed height ({100 * BED_SURFACE_QUANTILE:g} % of particle centres below): settled "
+                     f"{settled:.4f} m, fluidised {fluidised:.4f} m (mean of {n_dumps} dumps from {start:g} s), "
+                     f"expansion {fluidised / settled:.3f}")
 
     numbers = latest(case, "granulationStatistics", "particleNumber.dat")
     if numbers and summary:
