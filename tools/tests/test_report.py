@@ -66,3 +66,29 @@ def test_gas_head_is_taken_off_the_ratio(tmp_path):
 def test_empty_case_is_an_error(tmp_path):
     r = subprocess.run([sys.executable, "-m", "granutools.report", str(tmp_path)], capture_output=True, text=True)
     assert r.returncode == 1 and "no granuFoam or statistics output" in r.stderr
+
+
+def write_dump(path, z, radius):
+    rows = "\n".join(f"{i + 1} 1 0 0 {zi:.9g} 0 0 0 {radius}" for i, zi in enumerate(z))
+    path.write_text(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{len(z)}\nITEM: BOX BOUNDS ff ff ff\n"
+                    f"-1 1\n-1 1\n0 1\nITEM: ATOMS id type x y z vx vy vz radius \n{rows}\n")
+
+
+def test_bed_height_and_expansion(tmp_path):
+    """101 particles 1 mm apart resting on a floor at 0.01 m: the 95 % quantile
+    of the centre heights above the floor is the 96th, 0.096 m; the dumps from
+    the window start (0.5 s) stretch the spacing 1.5 and 2 times (0.1435 and
+    0.191 m), the one before it (0.2 s) is not counted."""
+    case = tmp_path / "run"
+    write_case(case)
+    post = case / "DEM" / "post"
+    post.mkdir(parents=True)
+    k = [i for i in range(101)]
+    write_dump(post / "dump.settled", [0.011 + 0.001 * i for i in k], 0.001)
+    for t, stretch in (("0.2", 5.0), ("0.6", 1.5), ("0.8", 2.0)):
+        write_dump(post / f"dump.{t}", [0.011 + 0.001 * stretch * i for i in k], 0.001)
+    r = subprocess.run([sys.executable, "-m", "granutools.report", str(case)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    fluidised = 0.5 * (0.001 + 95 * 0.0015 + 0.001 + 95 * 0.002)
+    assert (f"settled 0.0960 m, fluidised {fluidised:.4f} m (mean of 2 dumps from 0.5 s), "
+            f"expansion {fluidised / 0.096:.3f}") in r.stdout

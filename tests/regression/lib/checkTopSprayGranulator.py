@@ -1,4 +1,6 @@
-"""Top-spray granulator (tutorials/granuFoam/topSprayGranulator, quick variant).
+"""Top-spray granulator (tutorials/granuFoam/topSprayGranulator, quick variant:
+the whole batch scaled to 5000 particles, settled, then 1 s of air at the
+design point with heat transfer on).
 
 Bed pressure drop: the solver's inlet-outlet pressure difference (logged every
 coupling step) minus the air's own hydrostatic head, time-averaged from
@@ -8,16 +10,23 @@ by the pressure gradient over the whole cross-section A(z) = pi r(z)^2 there
 (the pressure acting on the sloping wall carries the rest), so the reference
 is sum_i (m_i - rho_f V_i) g / A(z_i) over the particles of each dump in the
 window, not weight over distributor area (which is what granu-report prints
-and which overstates it by the area ratio, 10 to 40 % in this bowl). The
+and which overstates it by the area ratio: 24 % for the quick bed in the
+5-degree bowl at 80 m3/h, 127.4 Pa against 102.9 Pa). The
 cone is also a diffuser: the air slows from Q/A(0) at the distributor to
 Q/A(H) at the outlet and the static pressure rises by up to
 rho_f (u_in^2 - u_out^2) / 2 (Bernoulli, no loss), which the inlet-outlet
-difference does not contain; the reference subtracts it (0.9 Pa, 3 % of the
-bed's, at the design's 80 m3/h; 3.5 Pa at 160 m3/h, where the measured
-drop then lies 1.7 % below the reference and 15 % below without it).
+difference does not contain; the reference subtracts it (0.65 Pa, 0.6 % of
+the bed's, at the design's 80 m3/h).
 
 Compartments: Bottom + Top + outside equal the particle count at every
-sample, and Bottom (the dense bed) holds more particles than Top on average.
+sample; Bottom (the dense bed) holds more particles than Top on average, and
+the air carries particles into Top (the dissertation: 28 % of them at
+80 m3/h; here at least TOP_SHARE_MIN).
+
+Heating: both compartments heat, and no faster than the air's enthalpy flux
+allows: the bed cannot gain more than rho_f Q Cp_f (T_in - T_p) (air cooled
+right down to the particles' mean temperature), so the mean heating rate
+lies in (0, rho_f Q Cp_f (T_in - T_p) / (m_bed Cp_p)].
 
 usage: checkTopSprayGranulator.py <run-dir>
 """
@@ -33,6 +42,8 @@ from granuChecks import Comparison, read_case_parameters, read_coupling_log, rea
 
 G = 9.81
 PRESSURE_TOLERANCE = 0.05
+TOP_SHARE_MIN = 0.10
+AIR_HEAT_CAPACITY = 1006       # J/(kg K), as in the case's heatTransferProperties
 
 
 def bowl_radius(z, p):
@@ -95,7 +106,7 @@ if __name__ == "__main__":
     data = np.loadtxt(numbers_path, ndmin=2)
     counts = {n: data[:, 1 + j] for j, n in enumerate(names)}
     total = sum(counts.values())
-    n_particles = int(p["nParticles"])
+    n_particles = int(scaled["scaledParticles"])
     check.condition(f"particles per compartment add up to {n_particles} at all {len(total)} samples",
                     bool(np.all(total == n_particles)))
     late = data[:, 0] >= start
@@ -103,4 +114,26 @@ if __name__ == "__main__":
     top = sum(v for k, v in counts.items() if k.startswith("Top_"))[late].mean()
     print(f"topSprayGranulator: mean from {start:g} s: Bottom {bottom:.0f}, Top {top:.0f} particles")
     check.condition("Bottom holds more particles than Top", bottom > top)
+    check.condition(f"Top holds at least {100 * TOP_SHARE_MIN:g} % of the particles", top >= TOP_SHARE_MIN * n_particles)
+
+    heating = glob.glob(os.path.join(run, "postProcessing", "granulationStatistics", "*", "particleHeating.dat"))[0]
+    with open(heating) as f:
+        header = [l for l in f if l.startswith("#")][-1]
+    names = header.split(":")[-1].split()
+    h = np.loadtxt(heating, ndmin=2)
+    late = h[:, 0] > start
+    column = {n: h[late, 1 + j] for j, n in enumerate(names)}
+    n_late = {c: np.interp(h[late, 0], data[:, 0], sum(v for k, v in counts.items() if k.startswith(c + "_")))
+              for c in ("Bottom", "Top")}
+    rate = {c: column[f"R_{c}_c0"].mean() for c in ("Bottom", "Top")}
+    mean_rate = sum((column[f"R_{c}_c0"] * n_late[c]).mean() for c in ("Bottom", "Top")) / n_particles
+    mean_temperature = sum((column[f"T_{c}_c0"] * n_late[c]).mean() for c in ("Bottom", "Top")) / n_particles
+    bed_heat_capacity = scaled["scaledParticleDensity"] * n_particles * math.pi / 6 \
+        * scaled["scaledParticleDiameter"]**3 * p["particleHeatCapacity"]
+    bound = scaled["gasDensity"] * flow * AIR_HEAT_CAPACITY * (p["inletTemperature"] - mean_temperature) / bed_heat_capacity
+    print(f"topSprayGranulator: heating rate from {start:g} s: Bottom {rate['Bottom']:.4g} K/s, Top {rate['Top']:.4g} K/s, "
+          f"bed {mean_rate:.4g} K/s; the air's enthalpy flux allows {bound:.4g} K/s")
+    check.condition("both compartments heat", rate["Bottom"] > 0 and rate["Top"] > 0)
+    check.condition(f"bed heating rate {mean_rate:.4g} K/s at most the air's enthalpy flux over the bed's heat capacity "
+                    f"{bound:.4g} K/s", 0 < mean_rate <= bound)
     check.finish()
