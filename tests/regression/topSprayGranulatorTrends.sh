@@ -6,7 +6,7 @@
 # points, two at a time, into this scratch folder (not the source tree), and
 # lib/checkTopSprayTrends.py checks: bed expansion grows and the Bottom/Top
 # ratio falls with the air flow at 303 and at 323 K; R_Tp(323 K)/R_Tp(303 K)
-# = (T_in - T_0) ratio 3.03 within 0.1 % (same flow at both temperatures:
+# = (T_in - T_0) ratio 3.03 within 1e-5 (same flow at both temperatures:
 # the heat equations are linear in T - T_0), with the same particle
 # numbers. Full group: about 20 min alone on 2 cores, an hour on the shared
 # machine (wall times of each point in the designPoints README).

@@ -27,7 +27,7 @@ sys.path.insert(0, os.path.join(os.environ["GRANU_PROJECT_DIR"], "tutorials", "s
 from results import read_points  # noqa: E402
 
 INITIAL_TEMPERATURE = 293.15   # K, the scene's initialTemperature
-RATIO_TOLERANCE = 1e-3
+RATIO_TOLERANCE = 1e-5       # the summary prints 8 digits; measured 2e-8 at 80 m3/h
 
 
 if __name__ == "__main__":
