@@ -2,14 +2,14 @@
 # group: full
 # The trends of the top-spray granulator over Table 6.3's design points
 # (issue 7): tutorials/study/topSprayDOE/designPoints/Allrun runs the scene
-# (5000 scaled particles, 1.5 s of air, statistics from 0.5 s) at all six
+# (5000 scaled particles, 1 s of air, statistics from 0.5 s) at all six
 # points, two at a time, into this scratch folder (not the source tree), and
 # lib/checkTopSprayTrends.py checks: bed expansion grows and the Bottom/Top
 # ratio falls with the air flow at 303 and at 323 K; R_Tp(323 K)/R_Tp(303 K)
 # = (T_in - T_0) ratio 3.03 within 1e-5 (same flow at both temperatures:
 # the heat equations are linear in T - T_0), with the same particle
-# numbers. Full group: about 20 min alone on 2 cores, an hour on the shared
-# machine (wall times of each point in the designPoints README).
+# numbers. Full group: about 12 min alone on 2 cores (245 s of CPU a
+# point); 56 min on the shared machine (the designPoints README).
 command -v granuFoam > /dev/null || { echo "topSprayGranulatorTrends: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
 here="$(cd "${0%/*}" && pwd)"
 "$GRANU_PROJECT_DIR/tutorials/study/topSprayDOE/designPoints/Allrun" -work "$(pwd)/runs" \
