@@ -55,7 +55,7 @@ expect_refusal noAtomMap "DEM/in.liggghts" "atom_modify map array"
 fresh_case noScript && sed -i 's|^demScript .*|demScript "DEM/in.missing";|' "$work/noScript/constant/couplingProperties"
 expect_refusal noScript "DEM/in.missing" "demScript" "couplingProperties"
 
-fresh_case unknownDrag && sed -i 's/^dragModel .*/dragModel Stokes;/' "$work/unknownDrag/constant/couplingProperties"
+fresh_case unknownDrag && echo 'dragModel Stokes;' >> "$work/unknownDrag/constant/couplingProperties"
 expect_refusal unknownDrag "Unknown dragModel Stokes" "couplingProperties" "Gidaspow"
 
 fresh_case unknownCoupling && sed -i 's/^momentumCoupling .*/momentumCoupling semi;/' "$work/unknownCoupling/constant/couplingProperties"
