@@ -5,7 +5,13 @@
 // (their floored cells counted) just before.
 coupling.exchange(U, p, nu, voidFractionPhi, false);
 #include "updateVoidFractionFlux.H"
-if (heatTransfer)
+// Heat flows as the run that wrote the state sent them after its energy
+// equation (a fresh start sends none before its first one)
+if
+(
+    heatTransfer
+ && (coupling.resumed() || runTime.timeIndex() > runTime.startTimeIndex())
+)
 {
     heatExchangePtr->update(nu, voidFractionPhi);
     heatExchangePtr->sendHeatFlows(TPtr());
