@@ -10,34 +10,27 @@ trap 'rm -rf "$work"' EXIT
 tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/settlingParticle"
 failures=0
 
-# fresh_case <name>: the Re1 settling case in $work/<name>, meshed
-fresh_case() {
-    dir="$work/$1"
-    cp -r "$tutorial/case" "$dir" && cp "$tutorial/parameters/Re1" "$dir/caseParameters" \
-        && mkdir -p "$dir/DEM/post" && (cd "$dir" && blockMesh > log.blockMesh 2>&1)
-}
-
 label=badInput
 leftover=postProcessing/granuFoam/0/coupling.dat
 . "$GRANU_PROJECT_DIR/tests/regression/lib/refusals.sh"
 
-fresh_case rayleigh && sed -i 's/^demTimeStep .*/demTimeStep 2e-5;/; s/^couplingInterval .*/couplingInterval 1e-4;/' "$work/rayleigh/caseParameters"
+settling_case rayleigh && sed -i 's/^demTimeStep .*/demTimeStep 2e-5;/; s/^couplingInterval .*/couplingInterval 1e-4;/' "$work/rayleigh/caseParameters"
 expect_refusal rayleigh "DEM timestep 2e-05 s in \"DEM/in.liggghts\"" "Rayleigh time" "couplingProperties"
 
-fresh_case wholeSteps && sed -i 's/^couplingInterval .*/couplingInterval 1.03e-4;/' "$work/wholeSteps/caseParameters"
+settling_case wholeSteps && sed -i 's/^couplingInterval .*/couplingInterval 1.03e-4;/' "$work/wholeSteps/caseParameters"
 expect_refusal wholeSteps "couplingInterval 0.000103 s in" "constant/couplingProperties" "not a whole number of DEM steps"
 
-fresh_case cfdStep && sed -i 's/^deltaT .*/deltaT 2e-4;/' "$work/cfdStep/system/controlDict"
+settling_case cfdStep && sed -i 's/^deltaT .*/deltaT 2e-4;/' "$work/cfdStep/system/controlDict"
 expect_refusal cfdStep "deltaT 0.0002 s in" "system/controlDict" "couplingInterval"
 
-fresh_case adjustTimeStep && sed -i 's/^adjustTimeStep .*/adjustTimeStep yes;/' "$work/adjustTimeStep/system/controlDict"
+settling_case adjustTimeStep && sed -i 's/^adjustTimeStep .*/adjustTimeStep yes;/' "$work/adjustTimeStep/system/controlDict"
 expect_refusal adjustTimeStep "adjustTimeStep yes in" "system/controlDict"
 
-fresh_case smallCells && sed -i 's/^nCellsHigh .*/nCellsHigh 2000;/' "$work/smallCells/caseParameters" && (cd "$work/smallCells" && blockMesh > log.blockMesh 2>&1)
+settling_case smallCells && sed -i 's/^nCellsHigh .*/nCellsHigh 2000;/' "$work/smallCells/caseParameters" && (cd "$work/smallCells" && blockMesh > log.blockMesh 2>&1)
 expect_refusal smallCells "minCellSizeRatio 3" "voidFractionModel centre" "constant/couplingProperties" "or choose voidFractionModel divided"
 
 # The same with divided (1.5 diameters): cells of 2.5 um in z, cube root 0.136 mm
-fresh_case smallCellsDivided && sed -i 's/^nCellsHigh .*/nCellsHigh 8000;/' "$work/smallCellsDivided/caseParameters" \
+settling_case smallCellsDivided && sed -i 's/^nCellsHigh .*/nCellsHigh 8000;/' "$work/smallCellsDivided/caseParameters" \
     && sed -i 's/^voidFractionModel .*/voidFractionModel   divided;/' "$work/smallCellsDivided/constant/couplingProperties" \
     && (cd "$work/smallCellsDivided" && blockMesh > log.blockMesh 2>&1)
 expect_refusal smallCellsDivided "minCellSizeRatio 1.5" "voidFractionModel divided" "constant/couplingProperties"
@@ -46,26 +39,26 @@ then
     echo "$label: smallCellsDivided: message suggests another model although divided is selected FAIL"; failures=$((failures + 1))
 fi
 
-fresh_case noCouplingFix && sed -i '/couple\/cfd\/force\/implicit/d' "$work/noCouplingFix/DEM/in.liggghts"
+settling_case noCouplingFix && sed -i '/couple\/cfd\/force\/implicit/d' "$work/noCouplingFix/DEM/in.liggghts"
 expect_refusal noCouplingFix "couple/cfd/force/implicit" "DEM/in.liggghts" "demScript"
 
-fresh_case noAtomMap && sed -i '/^atom_modify/d' "$work/noAtomMap/DEM/in.liggghts"
+settling_case noAtomMap && sed -i '/^atom_modify/d' "$work/noAtomMap/DEM/in.liggghts"
 expect_refusal noAtomMap "DEM/in.liggghts" "atom_modify map array"
 
-fresh_case noScript && sed -i 's|^demScript .*|demScript "DEM/in.missing";|' "$work/noScript/constant/couplingProperties"
+settling_case noScript && sed -i 's|^demScript .*|demScript "DEM/in.missing";|' "$work/noScript/constant/couplingProperties"
 expect_refusal noScript "DEM/in.missing" "demScript" "couplingProperties"
 
-fresh_case unknownDrag && echo 'dragModel Stokes;' >> "$work/unknownDrag/constant/couplingProperties"
+settling_case unknownDrag && echo 'dragModel Stokes;' >> "$work/unknownDrag/constant/couplingProperties"
 expect_refusal unknownDrag "Unknown dragModel Stokes" "couplingProperties" "Gidaspow"
 
-fresh_case unknownCoupling && sed -i 's/^momentumCoupling .*/momentumCoupling semi;/' "$work/unknownCoupling/constant/couplingProperties"
+settling_case unknownCoupling && sed -i 's/^momentumCoupling .*/momentumCoupling semi;/' "$work/unknownCoupling/constant/couplingProperties"
 expect_refusal unknownCoupling "momentumCoupling semi" "couplingProperties"
 
-fresh_case missingScriptKey && sed -i '/^demScript/d' "$work/missingScriptKey/constant/couplingProperties"
+settling_case missingScriptKey && sed -i '/^demScript/d' "$work/missingScriptKey/constant/couplingProperties"
 expect_refusal missingScriptKey "demScript" "couplingProperties"
 
 # A mesh lower than the particle's start height: the particle is outside
-fresh_case leavingFatal && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "$work/leavingFatal/caseParameters" \
+settling_case leavingFatal && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "$work/leavingFatal/caseParameters" \
     && sed -i 's/region          domain block 0 ${width} 0 ${width} 0 ${height}/region          domain block 0 ${width} 0 ${width} 0 0.02/' "$work/leavingFatal/DEM/in.liggghts" \
     && (cd "$work/leavingFatal" && blockMesh > log.blockMesh 2>&1)
 expect_refusal leavingFatal "1 particle(s) left the mesh" "particlesLeavingMesh fatal" "couplingProperties"

@@ -11,13 +11,13 @@
 set -uo pipefail
 command -v granuFoam > /dev/null || { echo "FAIL: granuFoam not found"; exit 1; }
 tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/heatedFluidisedBed"
+. "$GRANU_PROJECT_DIR/tests/restart/restartCase.sh"
 for c in pieces oneGo
 do
-    cp -r "$tutorial/case" $c && cp "$tutorial/parameters/base" $c/caseParameters \
-        && sed -i 's/^endTime .*/endTime 0.1;/; s/^writeInterval .*/writeInterval 0.025;/' $c/caseParameters \
-        && cp "$GRANU_PROJECT_DIR/tests/paraview/granulationStatisticsProperties" $c/constant/ \
-        && sed -i 's/^writeFormat .*/writeFormat     binary;/; s/^startFrom .*/startFrom       latestTime;/' $c/system/controlDict \
-        && mkdir -p $c/DEM/post && (cd $c && blockMesh > log.blockMesh 2>&1) || { echo "FAIL: setting up $c"; exit 1; }
+    restart_case $c 0.1 "$tutorial/case" "$tutorial/parameters/base" \
+        "$GRANU_PROJECT_DIR/tests/paraview/granulationStatisticsProperties" \
+        && sed -i 's/^writeInterval .*/writeInterval 0.025;/' $c/caseParameters \
+        || { echo "FAIL: setting up $c"; exit 1; }
 done
 (cd oneGo && granuFoam > log.granuFoam 2>&1) &
 reference=$!

@@ -15,49 +15,31 @@
 command -v granuFoam >/dev/null || { echo "watchdog: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
 work="$(mktemp -d)" || exit 1
 trap 'rm -rf "$work"' EXIT
-tutorial="$GRANU_PROJECT_DIR/tutorials/granuFoam/settlingParticle"
 failures=0
 
-fresh_case() {
-    dir="$work/$1"
-    cp -r "$tutorial/case" "$dir" && cp "$tutorial/parameters/Re1" "$dir/caseParameters" \
-        && mkdir -p "$dir/DEM/post" && (cd "$dir" && blockMesh > log.blockMesh 2>&1)
-}
+label=watchdog
+. "$GRANU_PROJECT_DIR/tests/regression/lib/refusals.sh"
 
 # expect_stop <name> <pattern>...: granuFoam stops non-zero in $work/<name>
 # with every pattern in its output; the time it names holds fields and
 # statistics but no restart-point marker
 expect_stop() {
-    name="$1"; shift
-    (cd "$work/$name" && granuFoam > log.granuFoam 2>&1)
-    rc=$?
-    ok=1
-    [ "$rc" -ne 0 ] || ok=0
-    for pattern in "$@"
-    do
-        grep -q -- "$pattern" "$work/$name/log.granuFoam" || { ok=0; echo "watchdog: $name: message lacks '$pattern'"; }
-    done
-    t=$(sed -n 's/.*at t = \([0-9.e-]*\) s; the state is written.*/\1/p' "$work/$name/log.granuFoam" | head -1)
-    if [ -z "$t" ] || [ ! -f "$work/$name/$t/U" ] || [ -e "$work/$name/$t/uniform/granuFoamRestartPoint" ]
+    run_failing "$@"
+    t=$(sed -n 's/.*at t = \([0-9.e-]*\) s; the state is written.*/\1/p' "$work/$1/log.granuFoam" | head -1)
+    if [ -z "$t" ] || [ ! -f "$work/$1/$t/U" ] || [ -e "$work/$1/$t/uniform/granuFoamRestartPoint" ]
     then
-        ok=0; echo "watchdog: $name: state at '$t' missing, or marked as a restart point"
+        ok=0; echo "watchdog: $1: state at '$t' missing, or marked as a restart point"
     fi
-    if [ "$ok" -eq 1 ]
-    then
-        echo "watchdog: $name: exit $rc at t = $t, message: $(grep -m1 'Watchdog:' "$work/$name/log.granuFoam" | cut -c1-200) PASS"
-    else
-        echo "watchdog: $name: exit $rc FAIL"; failures=$((failures + 1))
-        tail -15 "$work/$name/log.granuFoam"
-    fi
+    report "$1" "at t = $t, $(grep -m1 'Watchdog:' "$work/$1/log.granuFoam" | cut -c1-200)"
 }
 
-fresh_case speed && echo "watchdog { maxParticleSpeed 1e-3; }" >> "$work/speed/constant/couplingProperties"
+settling_case speed && echo "watchdog { maxParticleSpeed 1e-3; }" >> "$work/speed/constant/couplingProperties"
 expect_stop speed "above maxParticleSpeed 0.001 m/s" "watchdog in" "constant/couplingProperties"
 
-fresh_case continuity && echo "watchdog { maxContinuityError 1e-30; }" >> "$work/continuity/constant/couplingProperties"
+settling_case continuity && echo "watchdog { maxContinuityError 1e-30; }" >> "$work/continuity/constant/couplingProperties"
 expect_stop continuity "above maxContinuityError 1e-30" "watchdog in" "constant/couplingProperties"
 
-fresh_case lost && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "$work/lost/caseParameters" \
+settling_case lost && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "$work/lost/caseParameters" \
     && sed -i 's/region          domain block 0 ${width} 0 ${width} 0 ${height}/region          domain block 0 ${width} 0 ${width} 0 0.02/' "$work/lost/DEM/in.liggghts" \
     && sed -i 's/^set             atom 1 diameter.*/&\ncreate_atoms    1 single ${xc} ${xc} 0.01 units box\nset             atom 2 diameter ${dp} density ${rhop}/' "$work/lost/DEM/in.liggghts" \
     && sed -i '/^variable        zp/d; /^variable        vz/d; /^fix             history/d' "$work/lost/DEM/in.liggghts" \
@@ -65,7 +47,7 @@ fresh_case lost && sed -i 's/^z0 .*/z0 0.0199;/; s/^height .*/height 0.0195;/' "
     && (cd "$work/lost" && blockMesh > log.blockMesh 2>&1)
 expect_stop lost "1 of 2 particles left the mesh" "above maxLostFraction 0.05" "constant/couplingProperties"
 
-fresh_case nan && sed -i 's/^nu .*/nu              -1.5e-2;/' "$work/nan/constant/transportProperties" \
+settling_case nan && sed -i 's/^nu .*/nu              -1.5e-2;/' "$work/nan/constant/transportProperties" \
     && echo "watchdog { maxParticleSpeed 1e300; maxContinuityError 1e300; }" >> "$work/nan/constant/couplingProperties"
 FOAM_SIGFPE=false expect_stop nan "NaN or Inf in field" "watchdog.checkFields" "constant/couplingProperties"
 

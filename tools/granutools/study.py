@@ -888,9 +888,9 @@ def run_study(study_dir, out, jobs, calibrate=True, schedule=None, say=lambda m:
         x = result["x"]
         folders = {b: os.path.join(work, "batches", f"batch{b}") for b in sorted(batches)}
         reused = problem.reuse(x, folders) if calibrate else {}
-        todo = [b for b in sorted(batches) if b not in reused]
+        remaining = [b for b in sorted(batches) if b not in reused]
         outputs = dict(reused)
-        outputs.update(zip(todo, runner.run([(folders[b], b, x, 0.0, 0.0) for b in todo])))
+        outputs.update(zip(remaining, runner.run([(folders[b], b, x, 0.0, 0.0) for b in remaining])))
         outputs = [outputs[b] for b in sorted(batches)]
         failed = [o for o in outputs if isinstance(o, str)]
         if failed:

@@ -8,21 +8,22 @@
 Foam::runWatchdog::runWatchdog(const dictionary& dict, const fileName& dictFile)
 :
     dictFile_(dictFile),
+    settings_(dict.subOrEmptyDict("watchdog")),
     maxParticleSpeed_
     (
-        dict.subOrEmptyDict("watchdog").getOrDefault<scalar>("maxParticleSpeed", 50)
+        settings_.getOrDefault<scalar>("maxParticleSpeed", 50)
     ),
     maxContinuityError_
     (
-        dict.subOrEmptyDict("watchdog").getOrDefault<scalar>("maxContinuityError", 1e-3)
+        settings_.getOrDefault<scalar>("maxContinuityError", 1e-3)
     ),
     maxLostFraction_
     (
-        dict.subOrEmptyDict("watchdog").getOrDefault<scalar>("maxLostFraction", 0.05)
+        settings_.getOrDefault<scalar>("maxLostFraction", 0.05)
     ),
     checkFields_
     (
-        dict.subOrEmptyDict("watchdog").getOrDefault<bool>("checkFields", true)
+        settings_.getOrDefault<bool>("checkFields", true)
     )
 {
     const std::pair<const char*, scalar> limits[] =
@@ -35,7 +36,7 @@ Foam::runWatchdog::runWatchdog(const dictionary& dict, const fileName& dictFile)
     {
         if (!(limit.second > 0))
         {
-            FatalIOErrorInFunction(dict)
+            FatalIOErrorInFunction(settings_)
                 << "watchdog." << limit.first << " " << limit.second
                 << " in " << dictFile_ << " must be positive"
                 << exit(FatalIOError);

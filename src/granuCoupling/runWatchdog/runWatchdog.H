@@ -38,6 +38,8 @@ namespace Foam
 class runWatchdog
 {
     const fileName dictFile_;
+    //- The 'watchdog' sub-dictionary (empty: all defaults)
+    const dictionary settings_;
     const scalar maxParticleSpeed_;
     const scalar maxContinuityError_;
     const scalar maxLostFraction_;
