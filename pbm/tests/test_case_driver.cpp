@@ -8,7 +8,8 @@
 // the CSV (1e-9 relative), with Dormand-Prince split and with
 // kennedyCarpenter32 unsplit (which also keeps the solid, 1e-9); a 1-D
 // constant-kernel case follows
-// M0 = 2 N0/(2 + beta N0 t) within 1e-6.
+// M0 = 2 N0/(2 + beta N0 t) within 1e-6, and so does (1e-5) a mechanistic
+// kernel with measured collision energies and C_P1 from the initial count.
 #include <unistd.h>
 
 #include <algorithm>
@@ -128,6 +129,26 @@ std::vector<std::vector<double>> readCsv(const fs::path& file, std::vector<std::
     return rows;
 }
 
+// Runs the 1-D, one-compartment case in dir (N0 = 1e6 granules in compartment
+// "bed", rows at 0, 50 and 100 s) and checks M0 = 2 N0/(2 + beta N0 t).
+void checkConstantKernelCase(pbmtest::Checks& check, const std::string& exe, const fs::path& dir, const std::string& tag,
+                             double betaN0, double tolerance)
+{
+    const Run r = run(exe, dir);
+    if (r.status != 0) std::printf("%s", r.messages.c_str());
+    check.isTrue(tag + ": exit status 0", r.status == 0);
+    std::vector<std::string> cols;
+    const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
+    const auto m0 = std::find(cols.begin(), cols.end(), "bed_number") - cols.begin();
+    check.isTrue(tag + ": rows at 0, 50, 100 g", series.size() == 3);
+    if (series.size() == 3)
+        for (const int row : {1, 2}) {
+            const double t = 50.0 * row;
+            check.relative(tag + ": M0 at " + std::to_string(static_cast<int>(t)) + " s", series[row][m0],
+                           2e6 / (2.0 + betaN0 * t), tolerance);
+        }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -208,16 +229,34 @@ aggregation { kernel constant; beta 1e-7; }
         files["system/controlDict"] = replaced(files["system/controlDict"], "writeInterval 5;", "writeInterval 50;");
         const fs::path dir = root / "oneDimensional";
         writeCase(dir, files);
-        const Run r = run(exe, dir);
-        check.isTrue("1-D constant-kernel case: exit status 0", r.status == 0);
-        std::vector<std::string> cols;
-        const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
-        const auto m0 = std::find(cols.begin(), cols.end(), "bed_number") - cols.begin();
-        check.isTrue("1-D case: rows at 0, 50, 100 g", series.size() == 3);
-        if (series.size() == 3) {
-            check.relative("1-D case: M0 at 50 s", series[1][m0], 2e6 / (2.0 + 1e-7 * 1e6 * 50.0), 1e-6);
-            check.relative("1-D case: M0 at 100 s", series[2][m0], 2e6 / (2.0 + 1e-7 * 1e6 * 100.0), 1e-6);
-        }
+        checkConstantKernelCase(check, exe, dir, "1-D constant-kernel case", 1e-7 * 1e6, 1e-6);
+    }
+
+    // The mechanistic kernel with the CFD-DEM's measured collision energy and
+    // C_P1 from the granules at the start is a constant kernel,
+    // beta = beta0 * omega / N0 * E: one compartment, 1-D grid (all granules
+    // "wet" at LC_min 0), N0 = 1e6, omega = 100 1/s, E = 1e-7 J, beta0 = 1e3:
+    // beta N0 = 1e-2 1/s, so M0 = 2 N0/(2 + beta N0 t) at 50 and 100 s.
+    {
+        auto files = validCase();
+        files["constant/populationBalanceProperties"] = std::string(header) + R"(
+compartments (bed);
+grid { solid { type geometric; coef 1e-12; base 1.4142135623730951; bins 40; } }
+initial { bins ( (bed 1 1 1 1e6) ); }
+aggregation { kernel mechanistic; beta0 1e3; minLiquidContent 0; collisionEnergy measured; pairFrequencyCount initial; }
+correction { model constant; thetaCf 1; }
+)";
+        files["constant/recipe"] = replaced(replaced(files["constant/recipe"], "sprayRate 8;", "sprayRate 60;"),
+                                            "totalSolution 20;", "totalSolution 100;");
+        files["constant/mechanisticSchedule"] = std::string(header) + R"(
+description "constant kernel in disguise";
+flowRule { initialFlow 80; increasePer100g 10; minFlow 80; maxFlow 130; updateEvery 10; }
+points { only { airFlow 80; inletTemperature 303; bed { collisionFrequency uniform 100; measuredCollisionEnergy uniform 1e-7; } } }
+)";
+        files["system/controlDict"] = replaced(files["system/controlDict"], "writeInterval 5;", "writeInterval 50;");
+        const fs::path dir = root / "measuredEnergy";
+        writeCase(dir, files);
+        checkConstantKernelCase(check, exe, dir, "measured energies, initial count", 1e-2, 1e-5);
     }
 
     // Specific collision energies in place of mean speeds.
@@ -258,6 +297,12 @@ aggregation { kernel constant; beta 1e-7; }
          "collisionEnergy ((1 2 3 4) (1 2 3 4) (1 2 3 4) (1 2 3 4));", {"collisionEnergy", "constant/mechanisticSchedule", "symmetric"}},
         {"collision energies at one point only", "constant/mechanisticSchedule", "meanSpeed (0.5 0.5 0.4 0.4);",
          "collisionEnergy uniform 0.2;", {"collisionEnergy", "constant/mechanisticSchedule", "not at others"}},
+        {"unknown collision energy source", "constant/populationBalanceProperties", "minLiquidContent 0.08; }",
+         "minLiquidContent 0.08; collisionEnergy dem; }", {"aggregation/collisionEnergy", "constant/populationBalanceProperties", "measured"}},
+        {"measured energies missing from the schedule", "constant/populationBalanceProperties", "minLiquidContent 0.08; }",
+         "minLiquidContent 0.08; collisionEnergy measured; }", {"measuredCollisionEnergy", "constant/mechanisticSchedule"}},
+        {"unknown pair frequency count", "constant/populationBalanceProperties", "minLiquidContent 0.08; }",
+         "minLiquidContent 0.08; pairFrequencyCount final; }", {"aggregation/pairFrequencyCount", "constant/populationBalanceProperties"}},
         {"unknown integrator", "system/controlDict", "method dormandPrince54;", "method rungeKutta4;",
          {"integrator/method", "system/controlDict", "kennedyCarpenter32"}},
         {"not a number", "system/controlDict", "writeInterval 5;", "writeInterval five;", {"writeInterval", "system/controlDict"}},

@@ -18,6 +18,11 @@ over from the simulated particles to the real population):
     collisionFrequency   omega(i,j) = C_P1(i,j) N_c, the summary's
                          collisionKernel (upper triangle made symmetric) [1/s]
     collisionRate        C_P2(i), collisionRatePerParticle [1/s]
+    measuredCollisionEnergy  E_c(i,j), the summary's collisionEnergy (upper
+                         triangle made symmetric) [J]: the mean energy of the
+                         simulated particles' collisions, for the population
+                         balance's `collisionEnergy measured` (it is not
+                         intensive: the kernel's beta takes its scale)
     meanSpeed            meanSpeed [m/s]
     transferRate         { <other> psi per class } [1/s] (outside dropped)
     sprayResidenceTime   meanSprayTime [s], when the run had a spray zone
@@ -41,10 +46,10 @@ class ScheduleError(ValueError):
     pass
 
 
-def _symmetric(upper, n):
+def _symmetric(upper, n, what="collisionKernel"):
     """Full n x n matrix from an upper triangle i <= j, row by row."""
     if len(upper) != n * (n + 1) // 2:
-        raise ScheduleError(f"collisionKernel has {len(upper)} entries, not the {n * (n + 1) // 2} of {n} classes")
+        raise ScheduleError(f"{what} has {len(upper)} entries, not the {n * (n + 1) // 2} of {n} classes")
     m = [[0.0] * n for _ in range(n)]
     k = 0
     for i in range(n):
@@ -70,14 +75,19 @@ def compartment_conditions(summary, dem_name, names, classes, source):
     n_dem = len(summary["sizeClassEdges"]) - 1
     n = classes or n_dem
     entry = {}
-    if "collisionKernel" in c:
-        m = _symmetric(c["collisionKernel"], n_dem)
+    def pair_matrix(key):
+        m = _symmetric(c[key], n_dem, f"{source}: {key}")
         if n != n_dem:
             if n_dem != 1:
                 raise ScheduleError(f"{source}: {n_dem} DEM size classes cannot fill {n}")
             m = [[m[0][0]] * n for _ in range(n)]
-        entry["collisionFrequency"] = m
+        return m
+
+    if "collisionKernel" in c:
+        entry["collisionFrequency"] = pair_matrix("collisionKernel")
         entry["collisionRate"] = _broadcast(c["collisionRatePerParticle"], n, f"{source}: collisionRatePerParticle")
+        if "collisionEnergy" in c:
+            entry["measuredCollisionEnergy"] = pair_matrix("collisionEnergy")
     if "meanSpeed" in c:
         entry["meanSpeed"] = _broadcast(c["meanSpeed"], n, f"{source}: meanSpeed")
     if "transferRate" in c:

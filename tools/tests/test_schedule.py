@@ -17,6 +17,7 @@ Bottom
 {
     meanNumber      2 ( 30 10 );
     collisionKernel 3 ( 1 2 3 );
+    collisionEnergy 3 ( 4e-8 5e-8 6e-8 );
     collisionRatePerParticle 2 ( 5 6 );
     meanSpeed       2 { 0.25 };
     transferRate { Top 2 ( 0.1 0.2 ); outside 2 { 0 }; }
@@ -52,6 +53,7 @@ def test_conditions_map_the_summary_to_the_schedule(summary):
     d, p = summary
     e = compartment_conditions(d, "Bottom", {"Bottom": "bottom", "Top": "top"}, 0, p)
     assert e["collisionFrequency"] == [[1, 2], [2, 3]]            # upper triangle made symmetric
+    assert e["measuredCollisionEnergy"] == [[4e-8, 5e-8], [5e-8, 6e-8]]  # J, as measured
     assert e["transferRate"] == {"top": [0.1, 0.2]}               # outside dropped, names mapped
     assert e["particleHeatingRate"] == pytest.approx((30 * 1 + 10 * 3) / 40)  # number-weighted
     assert e["sprayResidenceTime"] == 0.04

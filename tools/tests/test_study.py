@@ -265,12 +265,13 @@ def test_least_squares_steps_are_capped_by_max_step():
 # ------------------------------------------- the whole tool, fake solver
 
 FAKE_PBM = '''#!/usr/bin/env python3
-# Stands in for granulePBM: GMD = 72.7 + beta0 thetaCf g / 10 um, GSD 1.5.
+# Stands in for granulePBM: GMD = 72.7 + beta0 thetaCf g / 1e5 um, GSD 1.5.
+# (1e5: the study's beta0 range, 1e2-1e6, gives growths of the experiments' order)
 import os, sys
 from granutools import foam_dict
 case = sys.argv[sys.argv.index("-case") + 1]
 p = foam_dict.read(os.path.join(case, "constant", "populationBalanceProperties"))
-rate = p["aggregation"]["beta0"] * p["correction"]["thetaCf"] / 10
+rate = p["aggregation"]["beta0"] * p["correction"]["thetaCf"] / 1e5
 out = os.path.join(case, "postProcessing", "populationBalance", "0")
 os.makedirs(out)
 with open(os.path.join(out, "timeSeries.csv"), "w") as f:
@@ -297,14 +298,14 @@ def test_whole_study_with_a_fake_solver_writes_table_and_predictions(tmp_path, m
     folder = copy_study(tmp_path)
     out = tmp_path / "out"
     assert study.main(["-case", str(folder), "-o", str(out), "--no-calibration"]) == 0
-    # start values: beta0 = 10^0.9294, theta_cf = 1 -> GMD = 72.7 + 0.85 g (independent of the batch)
-    beta0 = 10 ** 0.9294
+    # start values, theta_cf = 1 -> GMD = 72.7 + beta0 g / 1e5 (independent of the batch)
+    beta0 = 10 ** study.read_study(str(folder))["calibration"]["start"][0]
     rows = list(csv_rows(out / "results.csv"))
     assert len(rows) == 30
     for r in rows:
-        assert float(r["gmd_um"]) == pytest.approx(72.7 + beta0 / 10 * float(r["solution_sprayed_g"]), abs=0.006)
+        assert float(r["gmd_um"]) == pytest.approx(72.7 + beta0 / 1e5 * float(r["solution_sprayed_g"]), abs=0.006)
     measured = study.read_measured(str(folder / "data" / "fbg_gmd_measured.csv"))
-    errors = [abs(72.7 + beta0 / 10 * g - m[0]) / m[0] for b in measured for g, m in measured[b].items()]
+    errors = [abs(72.7 + beta0 / 1e5 * g - m[0]) / m[0] for b in measured for g, m in measured[b].items()]
     last = list(csv_rows(out / "table_6_8.csv"))[-1]
     assert float(last["mean_abs_error"]) == pytest.approx(np.mean(errors), abs=1e-4)
     predicted = list(csv_rows(out / "predictions.csv"))
@@ -325,10 +326,10 @@ def test_calibration_with_a_fake_solver_finds_the_exact_answer(tmp_path, monkeyp
     _, points = study.read_schedule(s["schedule"], template["properties"]["compartments"])
     inputs = study.correction_inputs(batches, points, template, s["flowRule"], 667.0, s["schedule"])
     centre = np.mean([inputs[b] for b in sorted(batches)], axis=0)
-    truth = np.array([1.2, 12.0, -0.15, -0.04, 0.0, 0.0])
+    truth = np.array([4.5, s["calibration"]["start"][1], -0.15, -0.04, 0.0, 0.0])
     lines = ["batch,solution_sprayed_g,gmd_um,gsd", "0,0,72.70,1.91"]
     for b in (1, 2, 5, 6, 7, 9):
-        rate = 10 ** truth[0] * study.correction(truth, inputs[b], centre) / 10
+        rate = 10 ** truth[0] * study.correction(truth, inputs[b], centre) / 1e5
         lines += [f"{b},{g},{72.7 + rate * g!r},1.5" for g in (200, 400, 667)]
     (folder / "data" / "fbg_gmd_measured.csv").write_text("\n".join(lines) + "\n")
     text = (folder / "studyProperties").read_text().replace("tolerance     1e-3;", "tolerance     1e-7;")

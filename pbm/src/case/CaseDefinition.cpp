@@ -60,6 +60,16 @@ int compartmentIndex(const CaseDefinition& c, const Dictionary& d, const std::st
 
 // initial { bins ( (compartment i j k number) ... ); } with bin indices from 1
 // as in Table 6.4.
+// The source of E_c in a mechanistic kernel or selection (AggregationSettings).
+std::string collisionEnergySource(const Dictionary& d)
+{
+    if (!d.has("collisionEnergy")) return "granule";
+    const std::string source = d.word("collisionEnergy");
+    if (source != "granule" && source != "measured")
+        d.fail("collisionEnergy", "unknown source '" + source + "' (granule or measured)");
+    return source;
+}
+
 void readInitial(CaseDefinition& c, const Dictionary& d)
 {
     d.allowOnly({"bins"});
@@ -116,9 +126,15 @@ void readProperties(CaseDefinition& c, const Dictionary& d)
         AggregationSettings s;
         s.kernel = a.word("kernel");
         if (s.kernel == "mechanistic") {
-            a.allowOnly({"kernel", "beta0", "minLiquidContent"});
+            a.allowOnly({"kernel", "beta0", "minLiquidContent", "collisionEnergy", "pairFrequencyCount"});
             s.beta0 = a.nonNegativeScalar("beta0");
             s.minLiquidContent = a.nonNegativeScalar("minLiquidContent");
+            s.collisionEnergy = collisionEnergySource(a);
+            if (a.has("pairFrequencyCount")) {
+                s.pairFrequencyCount = a.word("pairFrequencyCount");
+                if (s.pairFrequencyCount != "current" && s.pairFrequencyCount != "initial")
+                    a.fail("pairFrequencyCount", "unknown count '" + s.pairFrequencyCount + "' (current or initial)");
+            }
         } else if (s.kernel == "constant" || s.kernel == "sum" || s.kernel == "product") {
             a.allowOnly({"kernel", "beta"});
             s.beta = a.nonNegativeScalar("beta");
@@ -132,8 +148,9 @@ void readProperties(CaseDefinition& c, const Dictionary& d)
         BreakageSettings s;
         s.selection = b.word("selection");
         if (s.selection == "mechanistic") {
-            b.allowOnly({"selection", "beta1"});
+            b.allowOnly({"selection", "beta1", "collisionEnergy"});
             s.beta1 = b.nonNegativeScalar("beta1");
+            s.collisionEnergy = collisionEnergySource(b);
         } else if (s.selection == "volume") {
             b.allowOnly({"selection", "rate"});
             s.rate = b.nonNegativeScalar("rate");
@@ -203,6 +220,14 @@ void readRecipe(CaseDefinition& c, const Dictionary& d)
     r.inletTemperature = d.positiveScalar("inletTemperature");
 }
 
+Eigen::MatrixXd symmetricEnergies(const Dictionary& d, const std::string& key, int classes)
+{
+    const Eigen::MatrixXd e = d.matrix(key, classes, classes);
+    if ((e.array() < 0.0).any()) d.fail(key, "negative energy");
+    if (!e.isApprox(e.transpose(), 0.0)) d.fail(key, "must be symmetric (one value per pair of classes)");
+    return e;
+}
+
 Eigen::VectorXd nonNegativeVector(const Dictionary& d, const std::string& key, int size)
 {
     const Eigen::VectorXd v = d.vector(key, size);
@@ -215,8 +240,12 @@ CompartmentConditions readConditions(const CaseDefinition& c, const Dictionary& 
     const int classes = c.grid->axis(Solid).size();
     const bool mechanisticAggregation = c.aggregation && c.aggregation->kernel == "mechanistic";
     const bool mechanisticBreakage = c.breakage && c.breakage->selection == "mechanistic";
-    d.allowOnly({"collisionFrequency", "collisionRate", "meanSpeed", "collisionEnergy", "transferRate",
-                 "sprayResidenceTime", "particleHeatingRate"});
+    d.allowOnly({"collisionFrequency", "collisionRate", "meanSpeed", "collisionEnergy", "measuredCollisionEnergy",
+                 "transferRate", "sprayResidenceTime", "particleHeatingRate"});
+    const bool measured = (mechanisticAggregation && c.aggregation->collisionEnergy == "measured")
+                          || (mechanisticBreakage && c.breakage->collisionEnergy == "measured");
+    const bool fromGranules = (mechanisticAggregation && c.aggregation->collisionEnergy == "granule")
+                              || (mechanisticBreakage && c.breakage->collisionEnergy == "granule");
     CompartmentConditions k;
     if (mechanisticAggregation) {
         k.collisionFrequency = d.matrix("collisionFrequency", classes, classes);
@@ -225,14 +254,9 @@ CompartmentConditions readConditions(const CaseDefinition& c, const Dictionary& 
             d.fail("collisionFrequency", "must be symmetric (collisions are counted once per pair)");
     }
     if (mechanisticBreakage) k.collisionRate = nonNegativeVector(d, "collisionRate", classes);
-    if ((mechanisticAggregation || mechanisticBreakage) && d.has("collisionEnergy")) {
-        k.collisionEnergy = d.matrix("collisionEnergy", classes, classes);
-        if ((k.collisionEnergy.array() < 0.0).any()) d.fail("collisionEnergy", "negative energy");
-        if (!k.collisionEnergy.isApprox(k.collisionEnergy.transpose(), 0.0))
-            d.fail("collisionEnergy", "must be symmetric (one value per pair of classes)");
-    } else if (mechanisticAggregation || mechanisticBreakage) {
-        k.meanSpeed = nonNegativeVector(d, "meanSpeed", classes);
-    }
+    if (measured) k.measuredCollisionEnergy = symmetricEnergies(d, "measuredCollisionEnergy", classes);
+    if (fromGranules && d.has("collisionEnergy")) k.collisionEnergy = symmetricEnergies(d, "collisionEnergy", classes);
+    else if (fromGranules) k.meanSpeed = nonNegativeVector(d, "meanSpeed", classes);
     k.transferRate.assign(c.compartments.size(), Eigen::VectorXd::Zero(classes));
     if (c.transfer && c.compartments.size() > 1) {
         const Dictionary& t = d.subDict("transferRate");

@@ -33,12 +33,24 @@ struct AggregationSettings {
     double beta = 0;               // constant/sum/product coefficient
     double beta0 = 0;              // mechanistic
     double minLiquidContent = 0;   // LC_min, mass basis
+    // mechanistic: where E_c comes from. granule: eq 6.29 with the granules'
+    // masses (from the class mean speeds, or a specific energy); measured: the
+    // CFD-DEM's mean collision energy of the class pair (J), as measured.
+    std::string collisionEnergy = "granule";
+    // mechanistic: the compartment's number of granules that turns the
+    // schedule's omega into C_P1 = omega / N (physics/CollisionScaling.hpp).
+    // current: at each schedule update (each granule keeps the DEM's
+    // collision rate however few granules are left); initial: at the start,
+    // the population the CFD-DEM bed stands for (per pair of particles in a
+    // bed of fixed volume the frequency does not depend on their number).
+    std::string pairFrequencyCount = "current";
 };
 
 struct BreakageSettings {
     std::string selection; // volume, mechanistic
     double rate = 0;       // S1 of S = S1 V (volume)
     double beta1 = 0;      // mechanistic
+    std::string collisionEnergy = "granule"; // mechanistic: as AggregationSettings
 };
 
 struct ConsolidationSettings {

@@ -54,11 +54,15 @@ void CaseModel::rate(const PopulationState& state, PopulationState& rate) const
     for (const auto& m : transport.mechanisms()) m->addRate(state, rate);
 }
 
-void CaseModel::rateWithoutTransfer(const PopulationState& state, PopulationState& rate) const
+void CaseModel::explicitRate(const PopulationState& state, PopulationState& rate) const
 {
-    events.rate(state, rate);
+    rate.setZero();
+    for (const auto& m : events.mechanisms()) {
+        if (m.get() == breakage) breakage->addBirthRate(state, rate);
+        else m->addRate(state, rate);
+    }
     for (const auto& m : transport.mechanisms())
-        if (dynamic_cast<const LinearRate*>(m.get()) != transfer) m->addRate(state, rate);
+        if (m.get() != transfer) m->addRate(state, rate);
 }
 
 std::vector<std::string> CaseModel::mechanismNames() const
@@ -69,7 +73,8 @@ std::vector<std::string> CaseModel::mechanismNames() const
     return names;
 }
 
-CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentConditions>* conditions, const PopulationState& state)
+CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentConditions>* conditions, const PopulationState& state,
+                     const PopulationState& initial)
 {
     const Grid& grid = *c.grid;
     const int compartments = static_cast<int>(c.compartments.size());
@@ -84,10 +89,14 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
             std::vector<AggregationCollisionData> data;
             for (int i = 0; i < compartments; ++i) {
                 const CompartmentConditions& k = (*conditions)[i];
-                const double n = state.number(i).sum();
+                const double n = (a.pairFrequencyCount == "initial" ? initial : state).number(i).sum();
+                if (a.pairFrequencyCount == "initial" && !(n > 0.0))
+                    throw InputError(caseFiles::properties, "aggregation/pairFrequencyCount", 0,
+                                     "initial: compartment " + c.compartments[i] + " has no granules at the start");
                 data.push_back({n > 0.0 ? pairCollisionFrequency(k.collisionFrequency, n)
                                         : Eigen::MatrixXd::Zero(k.collisionFrequency.rows(), k.collisionFrequency.cols()),
-                                k.meanSpeed, correctionFor(c, k, c.compartments[i]), k.collisionEnergy});
+                                k.meanSpeed, correctionFor(c, k, c.compartments[i]), k.collisionEnergy,
+                                a.collisionEnergy == "measured" ? k.measuredCollisionEnergy : Eigen::MatrixXd()});
             }
             kernel = std::make_unique<MechanisticKernel>(grid, c.material, a.beta0, a.minLiquidContent, std::move(data));
         }
@@ -102,11 +111,15 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
             for (int i = 0; i < compartments; ++i) {
                 const CompartmentConditions& k = (*conditions)[i];
                 data.push_back({k.collisionRate, k.meanSpeed, correctionFor(c, k, c.compartments[i]),
-                                k.collisionEnergy.size() > 0 ? Eigen::VectorXd(k.collisionEnergy.diagonal()) : Eigen::VectorXd()});
+                                k.collisionEnergy.size() > 0 ? Eigen::VectorXd(k.collisionEnergy.diagonal()) : Eigen::VectorXd(),
+                                c.breakage->collisionEnergy == "measured"
+                                    ? Eigen::VectorXd(k.measuredCollisionEnergy.diagonal()) : Eigen::VectorXd()});
             }
             selection = std::make_unique<MechanisticSelection>(grid, c.material, c.breakage->beta1, std::move(data));
         }
-        model.events.add(std::make_unique<Breakage>(grid, compartments, *selection));
+        auto breakage = std::make_unique<Breakage>(grid, compartments, *selection);
+        model.breakage = breakage.get();
+        model.events.add(std::move(breakage));
     }
     if (c.liquidAddition) model.transport.add(std::make_unique<LiquidAddition>(grid, liquidVolumeRate(c), *c.liquidAddition, c.spray));
     if (c.consolidation)
@@ -117,6 +130,11 @@ CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentCondi
         auto transfer = std::make_unique<Transfer>(grid, rates);
         model.transfer = transfer.get();
         model.transport.add(std::move(transfer));
+    }
+    if (model.transfer || model.breakage) {
+        std::vector<Eigen::VectorXd> losses;
+        for (int i = 0; model.breakage && i < compartments; ++i) losses.push_back(model.breakage->lossRate(i));
+        model.linear = std::make_unique<LinearPart>(grid, compartments, model.transfer, std::move(losses));
     }
     return model;
 }
@@ -175,6 +193,7 @@ CaseResults runCase(const CaseDefinition& c, std::ostream& log)
     auto flowAt = [&](double sprayed) { return c.schedule ? c.schedule->rule().flowAt(sprayed) : 0.0; };
 
     results.rows.push_back(snapshot(c, state, 0.0, 0.0, flowAt(0.0)));
+    const PopulationState initial = state;
     double sprayed = 0.0, nextWrite = c.writeInterval;
     double step = 0.0, eventsStep = 0.0, transportStep = 0.0; // carried from one call to the next
     while (sprayed < total - eps) {
@@ -182,7 +201,7 @@ CaseResults runCase(const CaseDefinition& c, std::ostream& log)
         const double flow = flowAt(sprayed);
         std::vector<CompartmentConditions> conditions;
         if (c.schedule) conditions = c.schedule->interpolate(flow, c.recipe.inletTemperature);
-        const CaseModel model = buildModel(c, c.schedule ? &conditions : nullptr, state);
+        const CaseModel model = buildModel(c, c.schedule ? &conditions : nullptr, state, initial);
         ++results.scheduleUpdates;
         log << "sprayed " << sprayed << " g: air flow " << flow << " m3/h, mechanisms:";
         for (const auto& name : model.mechanismNames()) log << ' ' << name;
@@ -197,11 +216,11 @@ CaseResults runCase(const CaseDefinition& c, std::ostream& log)
                 results.steps.merge(StrangSplitting(*integrator, c.integrator.splitStep)
                                         .advance(state, t0, t1, events, transport, eventsStep, transportStep));
             } else {
-                const RateFunction withoutTransfer = [&model](const PopulationState& y, PopulationState& r) {
-                    model.rateWithoutTransfer(y, r);
+                const RateFunction explicitPart = [&model](const PopulationState& y, PopulationState& r) {
+                    model.explicitRate(y, r);
                 };
-                const StepReport r = model.transfer ? integrator->advance(state, t0, t1, withoutTransfer, *model.transfer, step)
-                                                    : integrator->advance(state, t0, t1, rate, step);
+                const StepReport r = model.linear ? integrator->advance(state, t0, t1, explicitPart, *model.linear, step)
+                                                  : integrator->advance(state, t0, t1, rate, step);
                 if (r.nextStep > 0.0) step = r.nextStep;
                 results.steps.merge(r);
             }

@@ -8,6 +8,7 @@
 
 #include "case/CaseDefinition.hpp"
 #include "integrators/Integrator.hpp"
+#include "mechanisms/LinearPart.hpp"
 #include "mechanisms/Mechanism.hpp"
 #include "outputs/SizeStatistics.hpp"
 #include "state/PopulationState.hpp"
@@ -34,18 +35,26 @@ PopulationState initialState(const CaseDefinition& c);
 // population events (aggregation, breakage) and transport in the internal
 // coordinates and between compartments (liquid addition, consolidation,
 // transfer), the two parts of a split integration.
-// Transfer, when on, is in `transport` and is also the linear part that an
-// additive (IMEX) integrator takes implicitly.
+// Transfer, when on, is in `transport`; with breakage's losses it is also
+// the linear part that an additive (IMEX) integrator takes implicitly.
+class Breakage;
+class Transfer;
+
 struct CaseModel {
     Model events, transport;
-    const LinearRate* transfer = nullptr;
+    const Transfer* transfer = nullptr;
+    const Breakage* breakage = nullptr;
+    std::unique_ptr<LinearPart> linear; // null without transfer and breakage
     void rate(const PopulationState& state, PopulationState& rate) const;
-    // Everything but transfer: the explicit part of an additive integration.
-    void rateWithoutTransfer(const PopulationState& state, PopulationState& rate) const;
+    // The rate less linear->addLinearRate: the explicit part of an additive
+    // integration.
+    void explicitRate(const PopulationState& state, PopulationState& rate) const;
     std::vector<std::string> mechanismNames() const;
 };
+// initial: the state at the start of the run (aggregation's
+// pairFrequencyCount initial).
 CaseModel buildModel(const CaseDefinition& c, const std::vector<CompartmentConditions>* conditions,
-                     const PopulationState& state);
+                     const PopulationState& state, const PopulationState& initial);
 // absTol: used when the settings do not give one.
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& s, double absTol);
 // Liquid volume rate (m3/s) of the recipe's spray.

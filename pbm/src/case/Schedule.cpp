@@ -31,6 +31,8 @@ std::vector<CompartmentConditions> blend(const std::vector<CompartmentConditions
         o.collisionRate = (1 - w) * x.collisionRate + w * y.collisionRate;
         o.meanSpeed = (1 - w) * x.meanSpeed + w * y.meanSpeed;
         if (x.collisionEnergy.size() > 0) o.collisionEnergy = (1 - w) * x.collisionEnergy + w * y.collisionEnergy;
+        if (x.measuredCollisionEnergy.size() > 0)
+            o.measuredCollisionEnergy = (1 - w) * x.measuredCollisionEnergy + w * y.measuredCollisionEnergy;
         for (std::size_t to = 0; to < x.transferRate.size(); ++to)
             o.transferRate.push_back((1 - w) * x.transferRate[to] + w * y.transferRate[to]);
         o.sprayResidenceTime = (1 - w) * x.sprayResidenceTime + w * y.sprayResidenceTime;

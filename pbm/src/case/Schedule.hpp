@@ -18,6 +18,7 @@ struct CompartmentConditions {
     Eigen::VectorXd collisionRate;              // C_P2(i), collisions per granule per second
     Eigen::VectorXd meanSpeed;                  // m/s
     Eigen::MatrixXd collisionEnergy;            // J/kg of reduced mass (optional: empty)
+    Eigen::MatrixXd measuredCollisionEnergy;    // J, the DEM's mean per class pair (optional: empty)
     std::vector<Eigen::VectorXd> transferRate;  // [to compartment](i), 1/s per granule
     double sprayResidenceTime = 0;              // tau_spray, s
     double particleHeatingRate = 0;             // R_Tp, K/s

@@ -179,10 +179,16 @@ StepReport EmbeddedRungeKutta::integrate(PopulationState& state, double t0, doub
             checkState(trial, t + h, tableau_.name); // names the entry
         }
         trial.values() = next;
-        // Only a step that pushes a density below -absTol (further than it
-        // already was) is refused.
-        const bool negative =
-            ((trial.allNumbers().array() < -absTol) && (trial.allNumbers().array() < state.allNumbers().array())).any();
+        // Only a step that pushes a density below -absTol, and further down
+        // than relTol of where it already was, is refused: a density resting
+        // at about -absTol (the implicit stages are not positivity
+        // preserving) must not turn round-off into endless rejections, while
+        // an instability, growing by more than relTol a step, is caught.
+        const auto before = state.allNumbers().array();
+        const bool negative = ((trial.allNumbers().array() < -absTol)
+                               && (trial.allNumbers().array()
+                                   < before - settings_.relTol * before.abs().max(absTol)))
+                                  .any();
         if (norm > 1.0 || negative) {
             ++report.rejected;
             // The error of a smooth solution falls as h^(q+1). A fast

@@ -11,10 +11,11 @@ MechanisticKernel::MechanisticKernel(const Grid& grid, const Material& material,
 {
     const int classes = grid.axis(Solid).size();
     for (const auto& d : data_) {
-        const bool energies = d.specificEnergy.size() > 0;
-        if (d.pairFrequency.rows() != classes || d.pairFrequency.cols() != classes
-            || (energies ? d.specificEnergy.rows() != classes || d.specificEnergy.cols() != classes
-                         : d.meanSpeed.size() != classes))
+        const auto square = [classes](const Eigen::MatrixXd& m) { return m.rows() == classes && m.cols() == classes; };
+        if (!square(d.pairFrequency)
+            || !(d.measuredEnergy.size() > 0   ? square(d.measuredEnergy)
+                 : d.specificEnergy.size() > 0 ? square(d.specificEnergy)
+                                               : d.meanSpeed.size() == classes))
             throw std::invalid_argument("mechanistic kernel: collision data do not match the solid classes of the grid");
         if (!(d.correction > 0.0))
             throw std::invalid_argument("mechanistic kernel: theta_cf must be positive");
@@ -31,6 +32,7 @@ double MechanisticKernel::collisionEnergy(int c, int a, int b) const
     const double ma = mass_[a], mb = mass_[b];
     const double reducedMass = ma * mb / (ma + mb);
     const AggregationCollisionData& d = data_[c];
+    if (d.measuredEnergy.size() > 0) return d.measuredEnergy(g.solidClass(a), g.solidClass(b));
     if (d.specificEnergy.size() > 0) return reducedMass * d.specificEnergy(g.solidClass(a), g.solidClass(b));
     const double speed = d.meanSpeed[g.solidClass(a)] + d.meanSpeed[g.solidClass(b)];
     return 0.5 * reducedMass * speed * speed;

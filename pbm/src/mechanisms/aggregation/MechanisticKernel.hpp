@@ -6,8 +6,12 @@
 // specific collision energy (J per kg of reduced mass) when the CFD-DEM run
 // supplies it (half the mean squared impact speed: intensive, so it carries
 // over from the DEM's scaled particles); otherwise v_hat = v_a + v_b, the sum
-// of the class mean speeds, as printed. All inputs are per solid size class
-// (the first grid coordinate).
+// of the class mean speeds, as printed. Or E_c is the CFD-DEM's measured mean
+// collision energy of the class pair itself (J of the simulated particles,
+// the same for every granule of a class; beta_0 absorbs the scale): the
+// kernel then grows with size only through C_P1, as eqs 6.27-6.31 read with
+// E_c among the CFD-DEM's outputs (pbm.md section 4). All inputs are per
+// solid size class (the first grid coordinate).
 #include <vector>
 
 #include <Eigen/Dense>
@@ -23,6 +27,7 @@ struct AggregationCollisionData {
     Eigen::VectorXd meanSpeed;     // m/s per solid class (used without specificEnergy)
     double correction;             // theta_cf
     Eigen::MatrixXd specificEnergy{}; // J/kg of reduced mass per class pair; empty: from meanSpeed
+    Eigen::MatrixXd measuredEnergy{}; // J per class pair, E_c as measured; when given, used as it is
 };
 
 class MechanisticKernel : public AggregationKernel {

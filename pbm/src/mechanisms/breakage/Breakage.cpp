@@ -24,7 +24,7 @@ Segment uniformFragmentIn(const Axis& axis, int cell, double parent)
 } // namespace
 
 Breakage::Breakage(const Grid& grid, int compartmentCount, const BreakageSelection& selection)
-    : grid_(&grid), selection_(compartmentCount, std::vector<double>(grid.binCount())), births_(grid)
+    : grid_(&grid), selection_(compartmentCount, Eigen::VectorXd(grid.binCount())), births_(grid)
 {
     for (int c = 0; c < compartmentCount; ++c)
         for (int b = 0; b < grid.binCount(); ++b) selection_[c][b] = selection.rate(c, b);
@@ -42,6 +42,13 @@ Breakage::Breakage(const Grid& grid, int compartmentCount, const BreakageSelecti
 
 void Breakage::addRate(const PopulationState& state, PopulationState& rate) const
 {
+    for (int c = 0; c < state.compartmentCount(); ++c)
+        rate.number(c) -= selection_[c].cwiseProduct(state.number(c));
+    addBirthRate(state, rate);
+}
+
+void Breakage::addBirthRate(const PopulationState& state, PopulationState& rate) const
+{
     constexpr double fragmentsPerBreak = 2.0;
     const int ns = grid_->axis(Solid).size(), nl = grid_->axis(Liquid).size(), ng = grid_->axis(Gas).size();
     const int bins = grid_->binCount();
@@ -49,10 +56,7 @@ void Breakage::addRate(const PopulationState& state, PopulationState& rate) cons
     using Map = Eigen::Map<const Matrix>;
     Eigen::VectorXd breaks(bins);
     for (int c = 0; c < state.compartmentCount(); ++c) {
-        const auto number = state.number(c);
-        auto numberRate = rate.number(c);
-        for (int b = 0; b < bins; ++b) breaks[b] = selection_[c][b] * number[b];
-        numberRate -= breaks;
+        breaks = selection_[c].cwiseProduct(state.number(c));
         // Bin (i, j, k) is at (i nl + j) ng + k: as a column-major ng x (ns nl)
         // matrix the gas index runs down the columns.
         const Map x(breaks.data(), ng, ns * nl);

@@ -25,6 +25,11 @@ public:
     Breakage(const Grid& grid, int compartmentCount, const BreakageSelection& selection);
     std::string name() const override { return "breakage"; }
     void addRate(const PopulationState& state, PopulationState& rate) const override;
+    // The two parts of addRate: the fragments born, and the parents lost,
+    // -lossRate(c)[b] N_c[b], a first-order loss (1/s) that an implicit
+    // stage can take bin by bin (ImplicitLinearPart).
+    void addBirthRate(const PopulationState& state, PopulationState& rate) const;
+    const Eigen::VectorXd& lossRate(int compartment) const { return selection_[compartment]; }
 
 private:
     // Per coordinate d, fraction(d)(i, I): the share of a parent at pivot I's
@@ -32,7 +37,7 @@ private:
     // position. The fragment distribution is a product over coordinates, so
     // the births of all parents are three one-dimensional contractions.
     const Grid* grid_;
-    std::vector<std::vector<double>> selection_; // [compartment][bin]
+    std::vector<Eigen::VectorXd> selection_; // [compartment](bin), 1/s
     Eigen::MatrixXd fraction_[3], moment_[3];
     mutable CellAverageBirths births_;
 };

@@ -34,12 +34,14 @@ struct BreakageCollisionData {
     Eigen::VectorXd meanSpeed;     // m/s per solid class (used without specificEnergy)
     double correction;             // theta_cf
     Eigen::VectorXd specificEnergy{}; // J/kg of reduced mass, collisions within a class; empty: from meanSpeed
+    Eigen::VectorXd measuredEnergy{}; // J, the CFD-DEM's E_c within a class; when given, used as it is
 };
 
 // Eq 6.37: beta_break = beta_1 * C_P2 * E_c * V / theta_cf, with E_c = 0.5 m v^2
 // of the granule at its class mean speed, or, when the CFD-DEM run supplies
 // the specific collision energy e of the class, E_c = (m/2) e (the reduced
-// mass of two granules of the class). As with the printed b_uni, a granule
+// mass of two granules of the class), or the CFD-DEM's measured E_c of the
+// class as it is (then the rate grows with size as V). As with the printed b_uni, a granule
 // breaks only if there is a smaller bin in every resolved coordinate.
 class MechanisticSelection : public BreakageSelection {
 public:

@@ -36,23 +36,29 @@ void Transfer::addRate(const PopulationState& state, PopulationState& rate) cons
     }
 }
 
+Eigen::MatrixXd Transfer::generator(int i) const
+{
+    // T_i(to, from) = psi(from, to) off the diagonal, minus the total leaving
+    // rate of `from` on it.
+    const int n = static_cast<int>(rates_.size());
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(n, n);
+    for (int from = 0; from < n; ++from)
+        for (int to = 0; to < n; ++to) {
+            if (from == to) continue;
+            const double psi = rates_[from][to][i];
+            t(to, from) += psi;
+            t(from, from) -= psi;
+        }
+    return t;
+}
+
 void Transfer::solveShifted(double a, const PopulationState& rhs, PopulationState& y) const
 {
     const int n = static_cast<int>(rates_.size());
     y.values() = rhs.values(); // off-grid tallies do not move
     const int classes = grid_->axis(Solid).size();
     for (int i = 0; i < classes; ++i) {
-        // I - a T_i: T_i(to, from) = psi(from, to) off the diagonal, minus the
-        // total leaving rate of `from` on it.
-        Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
-        for (int from = 0; from < n; ++from)
-            for (int to = 0; to < n; ++to) {
-                if (from == to) continue;
-                const double psi = rates_[from][to][i];
-                m(to, from) -= a * psi;
-                m(from, from) += a * psi;
-            }
-        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
+        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(n, n) - a * generator(i));
         Eigen::VectorXd column(n);
         for (int b = 0; b < grid_->binCount(); ++b) {
             if (grid_->solidClass(b) != i) continue;

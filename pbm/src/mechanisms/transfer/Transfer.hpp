@@ -22,6 +22,8 @@ public:
     void addRate(const PopulationState& state, PopulationState& rate) const override;
     void addLinearRate(const PopulationState& y, PopulationState& rate) const override { addRate(y, rate); }
     void solveShifted(double a, const PopulationState& rhs, PopulationState& y) const override;
+    // T_i: dN/dt = T_i N for one bin of solid class i, N over the compartments.
+    Eigen::MatrixXd generator(int solidClass) const;
 
 private:
     const Grid* grid_;

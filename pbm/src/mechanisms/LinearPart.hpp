@@ -1,0 +1,38 @@
+#pragma once
+// The linear, stiff part of the rate: transfer between compartments and the
+// first-order losses of breakage (a parent leaves its bin at its selection
+// rate). Per bin, with N the bin's granules over the compartments,
+//
+//     dN/dt = (T_i - diag(loss_c(bin))) N,   i the bin's solid class,
+//
+// so (I - a L) y = rhs is one small N x N solve per bin. Selection rates grow
+// as m V (eq 6.37): tens per second for the largest bins against minutes of
+// growth, which is what makes an explicit step small. What the losses feed
+// (the fragments) stays in the explicit part.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "grid/Grid.hpp"
+#include "integrators/Integrator.hpp"
+
+namespace pbm {
+
+class Transfer;
+
+class LinearPart : public LinearRate {
+public:
+    // transfer may be null (one compartment, or transfer off); losses empty
+    // (no breakage) or one vector per compartment, one rate per bin (1/s).
+    LinearPart(const Grid& grid, int compartmentCount, const Transfer* transfer, std::vector<Eigen::VectorXd> losses);
+    void addLinearRate(const PopulationState& y, PopulationState& rate) const override;
+    void solveShifted(double a, const PopulationState& rhs, PopulationState& y) const override;
+
+private:
+    const Grid* grid_;
+    int compartments_;
+    const Transfer* transfer_;
+    std::vector<Eigen::VectorXd> losses_;
+    std::vector<Eigen::MatrixXd> generators_; // T_i per solid class (zero without transfer)
+};
+
+} // namespace pbm
