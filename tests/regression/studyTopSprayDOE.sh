@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# group: full
-# (full, not quick: on 2 cores it takes minutes, not the minute of the quick set; see
+# group: quick
+# (about 40 s on 2 idle cores, 75 s with a CFD-DEM run beside it; see
 # tutorials/study/topSprayDOE/README.md, Time)
 # The population balance part of the study (tutorials/study/topSprayDOE):
 # granu-study runs all ten batches of the design of experiments on the
