@@ -8,12 +8,8 @@
 # ratio falls with the air flow at 303 and at 323 K; R_Tp(323 K)/R_Tp(303 K)
 # = (T_in - T_0) ratio 3.03 within 1e-5 (same flow at both temperatures:
 # the heat equations are linear in T - T_0), with the same particle
-# numbers. Full group: about 12 min alone on 2 cores (245 s of CPU a
+# numbers. topSprayGranulatorTrendsShort.sh is the quick set's short mode.
+# Full group: about 12 min alone on 2 cores (245 s of CPU a
 # point); 56 min on the shared machine (the designPoints README).
-command -v granuFoam > /dev/null || { echo "topSprayGranulatorTrends: granuFoam not found (build it, source etc/bashrc)"; exit 1; }
-here="$(cd "${0%/*}" && pwd)"
-"$GRANU_PROJECT_DIR/tutorials/study/topSprayDOE/designPoints/Allrun" -work "$(pwd)/runs" \
-    -results "$(pwd)/results" -schedule "$(pwd)/mechanisticSchedule" > log.designPoints 2>&1 \
-    || { tail -20 log.designPoints; echo "topSprayGranulatorTrends: FAIL (designPoints/Allrun)"; exit 1; }
-cat log.designPoints
-python3 "$here/lib/checkTopSprayTrends.py" results
+. "$GRANU_PROJECT_DIR/tests/regression/lib/topSprayTrends.sh"
+run_trends

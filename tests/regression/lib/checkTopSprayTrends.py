@@ -33,7 +33,8 @@ RATIO_TOLERANCE = 1e-5       # the summary prints 8 digits; measured 2e-8 at 80 
 if __name__ == "__main__":
     points = read_points(sys.argv[1])
     check = Comparison("topSprayTrends")
-    check.condition(f"design points found ({len(points)})", len(points) >= 4)
+    # two air flows at one temperature and one point at the other: the least that checks all three
+    check.condition(f"design points found ({len(points)})", len(points) >= 3)
     for temperature in sorted({p["inletTemperature"] for p in points}):
         series = [p for p in points if p["inletTemperature"] == temperature]
         if len(series) < 2:
