@@ -126,6 +126,7 @@ Foam::particleFluidCoupling::particleFluidCoupling
     // Plane tests: exact for convex cells with planar faces (block meshes),
     // several times cheaper than the default tet decomposition
     search_(mesh, polyMesh::FACE_PLANES),
+    localBounds_(mesh.points(), false),
     voidFractionModel_(voidFractionModel::New(properties_, mesh, search_)),
     dragModel_(dragModel::New(properties_)),
     voidFraction_
@@ -377,7 +378,6 @@ void Foam::particleFluidCoupling::locateParticles()
         previousCell_.setSize(maxTag, -1);
     }
 
-    const boundBox& bounds = mesh_.bounds();
     const label nProcs = Pstream::nProcs();
 
     // Owner rank of each particle: the lowest rank whose mesh holds it, so
@@ -388,7 +388,7 @@ void Foam::particleFluidCoupling::locateParticles()
         const point& x = particles_.position[i];
         const label t = particles_.tag[i] - 1;
         label celli = -1;
-        if (bounds.contains(x))
+        if (localBounds_.contains(x))
         {
             celli = findParticleCell(search_, x, previousCell_[t]);
         }

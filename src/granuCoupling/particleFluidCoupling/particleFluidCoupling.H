@@ -94,6 +94,10 @@ private:
 
     meshSearch search_;
 
+    //- This rank's part of the mesh (mesh.bounds() spans all ranks'):
+    //  other ranks' particles outside it are not searched for here
+    const boundBox localBounds_;
+
     autoPtr<voidFractionModel> voidFractionModel_;
 
     autoPtr<dragModel> dragModel_;

@@ -2,6 +2,8 @@
 #include "findParticleCell.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Pstream.H"
+#include "processorPolyPatch.H"
+#include "Random.H"
 
 namespace Foam
 {
@@ -44,6 +46,52 @@ Foam::voidFractionModels::divided::divided
             offsets_[n++] = r*dir;
         }
     }
+
+    DynamicList<label> faces;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<processorPolyPatch>(pp))
+        {
+            faces.append(identity(pp.size(), pp.start()));
+        }
+    }
+    if (faces.size())
+    {
+        // Slightly extended, as OpenFOAM's own face trees: no face on the
+        // edge of the box
+        Random rndGen(123456);
+        const treeBoundBox bb
+        (
+            treeBoundBox(boundBox(mesh.points(), false)).extend(rndGen, 1e-4)
+        );
+        processorFaces_.reset
+        (
+            new indexedOctree<treeDataFace>
+            (
+                treeDataFace(false, mesh, faces), bb, 8, 10, 3.0
+            )
+        );
+    }
+}
+
+
+Foam::label Foam::voidFractionModels::divided::processorFaceCell
+(
+    const point& centre,
+    const scalar R
+) const
+{
+    if (!processorFaces_.valid())
+    {
+        return -1;
+    }
+    const pointIndexHit nearest = processorFaces_->findNearest(centre, sqr(R));
+    if (!nearest.hit())
+    {
+        return -1;
+    }
+    const label facei = processorFaces_->shapes().faceLabels()[nearest.index()];
+    return mesh_.faceOwner()[facei];
 }
 
 
@@ -134,7 +182,6 @@ void Foam::voidFractionModels::divided::particleVolume
 ) const
 {
     volume = 0;
-    const boundBox& bounds = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
     labelList nFound(particles.size(), 0);
 
@@ -142,20 +189,25 @@ void Foam::voidFractionModels::divided::particleVolume
     {
         const point& centre = particles.position[i];
         const scalar R = particles.radius[i];
-        if (!bounds.overlaps(centre, sqr(R)))
-        {
-            continue;
-        }
-        const scalar pointVolume = share*particles.volume(i);
         const label centreCell = particles.cell[i];
 
+        // Centre on another rank: only a sphere reaching this rank's
+        // processor faces has sample points here; search those, walking
+        // from the face's cell, then from the last point found
+        label seed = -1;
         if (centreCell >= 0)
         {
             reachCells(centre, R, centreCell);
         }
-        // Centre on another rank (or outside): search, walking from the
-        // last point found
-        label seed = -1;
+        else
+        {
+            seed = processorFaceCell(centre, R);
+            if (seed < 0)
+            {
+                continue;
+            }
+        }
+        const scalar pointVolume = share*particles.volume(i);
         for (const vector& offset : offsets_)
         {
             const point x = centre + R*offset;

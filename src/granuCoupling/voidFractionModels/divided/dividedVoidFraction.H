@@ -15,7 +15,11 @@ Description
     Parallel: sample points may lie in another rank's part of the mesh; the
     number of points found is summed over the ranks before the remainder
     goes to the centre's cell (relies on every rank seeing every particle,
-    as the global exchange provides).
+    as the global exchange provides). A particle whose centre is on another
+    rank is searched here only when it reaches within its radius of one of
+    this rank's processor faces (a face octree): from its centre a sample
+    point can enter this rank's part only through such a face. The others,
+    most of them, cost one tree query instead of 28 failing cell searches.
 
     Finding the cells: for each particle whose centre is on this rank, the
     cells its sphere may reach are gathered once, by a walk from the
@@ -36,6 +40,8 @@ Description
 #include "voidFractionModel.H"
 #include "meshSearch.H"
 #include "DynamicList.H"
+#include "indexedOctree.H"
+#include "treeDataFace.H"
 
 namespace Foam
 {
@@ -53,6 +59,14 @@ class divided
 
     //- Face area magnitudes (the mesh does not move)
     const scalarField magFaceAreas_;
+
+    //- This rank's faces on processor patches (null in serial, or with
+    //  none): where other ranks' particles may reach into this rank
+    autoPtr<indexedOctree<treeDataFace>> processorFaces_;
+
+    //- Owner cell of the processor face nearest to a particle centre
+    //  within distance R (a walk seed), or -1 when none is that close
+    label processorFaceCell(const point& centre, const scalar R) const;
 
     //- A cell the current particle's sample points may lie in, and the
     //  range of its faces in facePoint_/faceNormal_ that can reject one
