@@ -129,6 +129,12 @@ std::vector<std::vector<double>> readCsv(const fs::path& file, std::vector<std::
     return rows;
 }
 
+// Index of a named column of readCsv's header (its size when absent).
+std::size_t column(const std::vector<std::string>& columns, const std::string& name)
+{
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+}
+
 // Runs the 1-D, one-compartment case in dir (N0 = 1e6 granules in compartment
 // "bed", rows at 0, 50 and 100 s) and checks M0 = 2 N0/(2 + beta N0 t).
 void checkConstantKernelCase(pbmtest::Checks& check, const std::string& exe, const fs::path& dir, const std::string& tag,
@@ -139,7 +145,7 @@ void checkConstantKernelCase(pbmtest::Checks& check, const std::string& exe, con
     check.isTrue(tag + ": exit status 0", r.status == 0);
     std::vector<std::string> cols;
     const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
-    const auto m0 = std::find(cols.begin(), cols.end(), "bed_number") - cols.begin();
+    const auto m0 = column(cols, "bed_number");
     check.isTrue(tag + ": rows at 0, 50, 100 g", series.size() == 3);
     if (series.size() == 3)
         for (const int row : {1, 2}) {
@@ -171,9 +177,7 @@ int main(int argc, char** argv)
     const auto rows = readCsv(results / "timeSeries.csv", columns);
     check.isTrue("time series has the rows of 0, 5, 10, 15, 20 g", rows.size() == 5);
     if (rows.size() == 5) {
-        auto col = [&](const std::string& name) {
-            return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-        };
+        const auto col = [&](const std::string& name) { return column(columns, name); };
         double liquid0 = 0, liquid1 = 0;
         for (const char* c : {"top", "bottom"}) {
             liquid0 += rows.front()[col(std::string(c) + "_liquidVolume_m3")];
@@ -198,9 +202,7 @@ int main(int argc, char** argv)
         const auto series = readCsv(dir / "postProcessing/populationBalance/0/timeSeries.csv", cols);
         check.isTrue("kennedyCarpenter32 case: rows of 0, 5, 10, 15, 20 g", series.size() == 5);
         if (series.size() == 5) {
-            auto col = [&](const std::string& name) {
-                return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
-            };
+            const auto col = [&](const std::string& name) { return column(cols, name); };
             double liquid0 = 0, liquid1 = 0, solid0 = 0, solid1 = 0;
             for (const char* c : {"top", "bottom"}) {
                 liquid0 += series.front()[col(std::string(c) + "_liquidVolume_m3")];
